@@ -1,0 +1,109 @@
+//! Errors for invalid geometric input.
+
+use thiserror::Error;
+
+/// Why a polygon or polyhedron was rejected. Every variant names the
+/// offending element so that a caller can report it.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum GeometryError {
+    /// Too few vertices or faces to bound a region.
+    #[error("too few {what}: {found} (at least {needed} needed)")]
+    TooFew {
+        /// "vertices" or "faces".
+        what: &'static str,
+        /// How many were given.
+        found: usize,
+        /// The minimum.
+        needed: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {index} has a coordinate that is not a finite number")]
+    NonFinite {
+        /// Index of the vertex.
+        index: usize,
+    },
+    /// A face refers to a vertex that does not exist.
+    #[error("face {face} refers to vertex {vertex}, but there are only {count} vertices")]
+    BadIndex {
+        /// Face index.
+        face: usize,
+        /// The bad vertex index.
+        vertex: usize,
+        /// Number of vertices.
+        count: usize,
+    },
+    /// Two vertices coincide.
+    #[error("vertices {a} and {b} coincide")]
+    DuplicateVertex {
+        /// First vertex.
+        a: usize,
+        /// Second vertex.
+        b: usize,
+    },
+    /// A face (or polygon) has (nearly) zero area or repeats a vertex.
+    #[error("face {face} is degenerate (zero area, repeated or collinear vertices)")]
+    DegenerateFace {
+        /// Face index (0 for a polygon).
+        face: usize,
+    },
+    /// The vertices of a face are not coplanar.
+    #[error("face {face} is not planar (a vertex is {deviation:.3e} off its plane)")]
+    NonPlanarFace {
+        /// Face index.
+        face: usize,
+        /// Largest distance of a vertex from the face plane.
+        deviation: f64,
+    },
+    /// The same face appears twice.
+    #[error("faces {a} and {b} are duplicates")]
+    DuplicateFace {
+        /// First face.
+        a: usize,
+        /// Second face.
+        b: usize,
+    },
+    /// Two different faces lie in the same plane.
+    #[error("faces {a} and {b} lie in the same plane")]
+    CoplanarFaces {
+        /// First face.
+        a: usize,
+        /// Second face.
+        b: usize,
+    },
+    /// An edge is used by only one face: the mesh has a hole.
+    #[error("the mesh is open: edge {a}-{b} belongs to only one face")]
+    OpenMesh {
+        /// Edge start vertex.
+        a: usize,
+        /// Edge end vertex.
+        b: usize,
+    },
+    /// An edge is traversed twice in the same direction, or by more than two
+    /// faces: inconsistent orientation or a non-manifold mesh.
+    #[error("edge {a}-{b} is used inconsistently (faces wound inconsistently, or more than two faces share it)")]
+    NonManifold {
+        /// Edge start vertex.
+        a: usize,
+        /// Edge end vertex.
+        b: usize,
+    },
+    /// The part is not convex.
+    #[error("the part is not convex: vertex {vertex} lies {distance:.3e} outside the plane of face {face}")]
+    NonConvex {
+        /// The face whose plane is violated.
+        face: usize,
+        /// The vertex beyond it.
+        vertex: usize,
+        /// How far beyond.
+        distance: f64,
+    },
+    /// A polygon's vertices are not in counter-clockwise order.
+    #[error("the polygon's vertices are not in counter-clockwise order")]
+    Clockwise,
+    /// A vertex is not used by any face.
+    #[error("vertex {index} is not used by any face")]
+    UnusedVertex {
+        /// The vertex.
+        index: usize,
+    },
+}

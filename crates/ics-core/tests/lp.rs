@@ -1,0 +1,65 @@
+//! Linear programs and polytope projection (§3.4.1).
+
+use ics_core::lp::{project_polytope, Cmp, LinearProgram, LpBackend, LpOutcome, Projection2};
+use ics_core::math::Point2;
+use ics_core::rng::SplitMix64;
+
+fn random_polytope(rng: &mut SplitMix64, n: usize) -> LinearProgram {
+    let mut lp = LinearProgram::new(n);
+    for i in 0..n {
+        lp.set_bounds(i, -1.0, 1.0);
+    }
+    for _ in 0..5 {
+        let a: Vec<f64> = (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        lp.add_dense(&a, Cmp::Le, rng.uniform(0.1, 0.8));
+    }
+    // One equality, as in the equilibrium polytopes.
+    let e: Vec<f64> = (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+    lp.add_dense(&e, Cmp::Eq, rng.uniform(-0.1, 0.1));
+    lp
+}
+
+fn inside(poly: &[Point2], p: &Point2, tol: f64) -> bool {
+    let n = poly.len();
+    (0..n).all(|k| {
+        let a = poly[k];
+        let b = poly[(k + 1) % n];
+        ics_core::math::cross2(&(b - a), &(p - a)) >= -tol * (b - a).norm()
+    })
+}
+
+#[test]
+fn projection_contains_every_feasible_point_and_vertices_are_feasible() {
+    let mut rng = SplitMix64::new(77);
+    let mut checked = 0;
+    for _ in 0..40 {
+        let lp = random_polytope(&mut rng, 4);
+        let Some(proj) = project_polytope(&lp, 0, 1, 1e-9) else {
+            panic!("projection failed")
+        };
+        let Projection2::Polygon(poly) = proj else {
+            continue;
+        };
+        // Every vertex is the projection of a feasible point (checked with
+        // the independent interior-point solver).
+        for v in &poly {
+            let mut q = lp.clone();
+            q.set_bounds(0, v.x - 1e-7, v.x + 1e-7);
+            q.set_bounds(1, v.y - 1e-7, v.y + 1e-7);
+            assert!(
+                matches!(q.solve_with(LpBackend::Clarabel), LpOutcome::Optimal { .. }),
+                "vertex {v} not feasible"
+            );
+        }
+        // Feasible points found by optimising random directions project inside.
+        for _ in 0..20 {
+            let mut q = lp.clone();
+            q.maximize((0..4).map(|_| rng.uniform(-1.0, 1.0)).collect());
+            if let LpOutcome::Optimal { x, .. } = q.solve_with(LpBackend::Clarabel) {
+                assert!(inside(&poly, &Point2::new(x[0], x[1]), 1e-6));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100);
+}
