@@ -47,7 +47,7 @@ pub enum GeometryError {
         face: usize,
     },
     /// The vertices of a face are not coplanar.
-    #[error("face {face} is not planar (a vertex is {deviation:.3e} off its plane)")]
+    #[error("face {face} is not planar (a vertex is {} off its plane)", length(*deviation))]
     NonPlanarFace {
         /// Face index.
         face: usize,
@@ -88,7 +88,7 @@ pub enum GeometryError {
         b: usize,
     },
     /// The part is not convex.
-    #[error("the part is not convex: vertex {vertex} lies {distance:.3e} outside the plane of face {face}")]
+    #[error("the part is not convex: vertex {vertex} lies {} outside the plane of face {face}", length(*distance))]
     NonConvex {
         /// The face whose plane is violated.
         face: usize,
@@ -106,4 +106,13 @@ pub enum GeometryError {
         /// The vertex.
         index: usize,
     },
+}
+
+/// A length formatted for messages: fixed point when not tiny.
+fn length(d: f64) -> String {
+    if d >= 1e-3 || d == 0.0 {
+        format!("{d:.4}")
+    } else {
+        format!("{d:.2e}")
+    }
 }

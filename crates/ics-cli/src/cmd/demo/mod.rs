@@ -1,0 +1,42 @@
+//! `ics demo`: run every capability on the built-in parts and write a
+//! report folder (index.html plus JSON and SVG files).
+
+mod core;
+mod mobility;
+mod parts;
+
+use crate::report::Report;
+use clap::Args;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `ics demo`.
+#[derive(Args, Debug)]
+pub struct DemoArgs {
+    /// Output folder (replaced if it exists)
+    #[arg(long, default_value = "ics-report")]
+    pub out: PathBuf,
+    /// Do not print progress
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+pub fn run(a: DemoArgs) -> anyhow::Result<()> {
+    let mut report = Report::new(&a.out)?;
+    type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
+    let sections: [(&str, SectionFn); 3] = [
+        ("parts", parts::section),
+        ("mobility theory", mobility::section),
+        ("scan conversion and solvers", core::section),
+    ];
+    for (name, f) in sections {
+        let t = Instant::now();
+        f(&mut report)?;
+        if !a.quiet {
+            eprintln!("demo: {name} done in {:.2} s", t.elapsed().as_secs_f64());
+        }
+    }
+    let path = report.finish()?;
+    println!("wrote {}", path.join("index.html").display());
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! Helpers for the documented JSON output (docs/json.md).
+
+use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
+use ics_core::math::{Matrix3, Point2, Point3, Real, Vector2, Vector3};
+use serde_json::{json, Value};
+
+/// Round for output: 12 significant digits, so that the JSON is stable and
+/// readable; values are otherwise exact.
+pub fn num(x: Real) -> Value {
+    if !x.is_finite() {
+        return Value::Null;
+    }
+    if x == 0.0 {
+        return json!(0.0);
+    }
+    let digits = 12 - (x.abs().log10().floor() as i32) - 1;
+    let r = if (0..=17).contains(&digits) {
+        let p = 10f64.powi(digits);
+        (x * p).round() / p
+    } else {
+        x
+    };
+    json!(r)
+}
+
+/// `[x, y]`
+pub fn p2(p: &Point2) -> Value {
+    json!([num(p.x), num(p.y)])
+}
+/// `[x, y]`
+pub fn v2(v: &Vector2) -> Value {
+    json!([num(v.x), num(v.y)])
+}
+/// `[x, y, z]`
+pub fn p3(p: &Point3) -> Value {
+    json!([num(p.x), num(p.y), num(p.z)])
+}
+/// `[x, y, z]`
+pub fn v3(v: &Vector3) -> Value {
+    json!([num(v.x), num(v.y), num(v.z)])
+}
+/// Row-major `[[..],[..],[..]]`.
+pub fn m3(m: &Matrix3) -> Value {
+    json!([
+        [num(m[(0, 0)]), num(m[(0, 1)]), num(m[(0, 2)])],
+        [num(m[(1, 0)]), num(m[(1, 1)]), num(m[(1, 2)])],
+        [num(m[(2, 0)]), num(m[(2, 1)]), num(m[(2, 2)])]
+    ])
+}
+
+/// The part object `{"name","kind","vertices","faces","normals"}`.
+pub fn polyhedron(name: &str, s: &ConvexPolyhedron) -> Value {
+    json!({
+        "name": name,
+        "kind": "polyhedron",
+        "vertices": s.vertices().iter().map(p3).collect::<Vec<_>>(),
+        "faces": s.faces(),
+        "normals": s.normals().iter().map(v3).collect::<Vec<_>>(),
+    })
+}
+
+/// The part object for a polygon; its "faces" are its edges `[k, k+1]`.
+pub fn polygon(name: &str, p: &ConvexPolygon) -> Value {
+    let n = p.len();
+    json!({
+        "name": name,
+        "kind": "polygon",
+        "vertices": p.vertices().iter().map(p2).collect::<Vec<_>>(),
+        "faces": (0..n).map(|k| [k, (k + 1) % n]).collect::<Vec<_>>(),
+        "normals": (0..n).map(|k| v2(&p.edge_normal(k))).collect::<Vec<_>>(),
+    })
+}
+
+/// Pretty JSON with arrays of scalars kept on one line (vertices, cells,
+/// matrices stay readable).
+pub fn pretty(v: &Value) -> String {
+    let mut out = String::new();
+    write_value(v, 0, &mut out);
+    out
+}
+
+fn is_scalar(v: &Value) -> bool {
+    !matches!(v, Value::Array(_) | Value::Object(_))
+}
+
+fn write_value(v: &Value, indent: usize, out: &mut String) {
+    let pad = "  ".repeat(indent + 1);
+    match v {
+        Value::Array(a) if a.is_empty() => out.push_str("[]"),
+        Value::Array(a) if a.iter().all(is_scalar) => {
+            out.push('[');
+            for (i, x) in a.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(", ");
+                }
+                out.push_str(&x.to_string());
+            }
+            out.push(']');
+        }
+        Value::Array(a) => {
+            out.push_str("[\n");
+            for (i, x) in a.iter().enumerate() {
+                out.push_str(&pad);
+                write_value(x, indent + 1, out);
+                if i + 1 < a.len() {
+                    out.push(',');
+                }
+                out.push('\n');
+            }
+            out.push_str(&"  ".repeat(indent));
+            out.push(']');
+        }
+        Value::Object(m) if m.is_empty() => out.push_str("{}"),
+        Value::Object(m) => {
+            out.push_str("{\n");
+            for (i, (k, x)) in m.iter().enumerate() {
+                out.push_str(&pad);
+                out.push_str(&Value::String(k.clone()).to_string());
+                out.push_str(": ");
+                write_value(x, indent + 1, out);
+                if i + 1 < m.len() {
+                    out.push(',');
+                }
+                out.push('\n');
+            }
+            out.push_str(&"  ".repeat(indent));
+            out.push('}');
+        }
+        _ => out.push_str(&v.to_string()),
+    }
+}
+
+/// Print a JSON value to stdout.
+pub fn print(v: &Value) {
+    println!("{}", pretty(v));
+}

@@ -1,0 +1,56 @@
+//! `ics`: the command-line front end of inescapable.
+//!
+//! Exit codes: 0 success, 2 bad input (unreadable or invalid files, bad
+//! arguments), 1 internal failure. Errors go to stderr.
+
+mod cmd;
+mod error;
+mod json;
+mod report;
+
+use clap::{Parser, Subcommand};
+use error::InputError;
+
+/// Plans how to hold parts and move them with guarantees (second-order
+/// immobility and inescapable configuration-space regions).
+#[derive(Parser, Debug)]
+#[command(name = "ics", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Show or list parts (built-in or from OFF/OBJ/STL/JSON files)
+    #[command(subcommand)]
+    Part(cmd::part::PartCommand),
+    /// Classify the mobility of a body under given finger contacts
+    Mobility(cmd::mobility::MobilityArgs),
+    /// Run every capability on the built-in parts and write an HTML report
+    Demo(cmd::demo::DemoArgs),
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Part(c) => cmd::part::run(c),
+        Command::Mobility(a) => cmd::mobility::run(a),
+        Command::Demo(a) => cmd::demo::run(a),
+    }
+}
+
+fn main() {
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("ics: internal error: {info}");
+        eprintln!("This is a bug in ics; please report it with the command that triggered it.");
+        std::process::exit(1);
+    }));
+    let cli = Cli::parse();
+    if let Err(e) = run(cli) {
+        eprintln!("error: {e:#}");
+        let input = e
+            .chain()
+            .any(|c| c.is::<InputError>() || c.is::<ics_io::IoError>());
+        std::process::exit(if input { 2 } else { 1 });
+    }
+}
