@@ -6,6 +6,29 @@ use crate::geometry::{convex_hull3, ConvexPolygon, ConvexPolyhedron};
 use crate::math::{Point2, Point3, Real};
 use crate::tolerances::Tolerances;
 
+/// Edge length of the built-in tetrahedron (grid pitches).
+pub const TETRAHEDRON_EDGE: Real = 2.5;
+/// Size of the built-in 10-face solid (grid pitches).
+pub const DECAHEDRON_SIZE: Real = 3.0;
+/// Edge length of the built-in cube (grid pitches).
+pub const CUBE_EDGE: Real = 2.0;
+
+/// The built-in tetrahedron (`ics part show tetrahedron`): regular, edge
+/// [`TETRAHEDRON_EDGE`].
+pub fn builtin_tetrahedron() -> ConvexPolyhedron {
+    regular_tetrahedron(TETRAHEDRON_EDGE)
+}
+
+/// The built-in 10-face solid (`ics part show decahedron`).
+pub fn builtin_decahedron() -> ConvexPolyhedron {
+    decahedron(DECAHEDRON_SIZE)
+}
+
+/// The built-in cube (`ics part show cube`).
+pub fn builtin_cube() -> ConvexPolyhedron {
+    cube(CUBE_EDGE)
+}
+
 /// A regular tetrahedron with the given edge length, resting on its face 0
 /// (the face in the plane z = 0), centroid above the origin.
 ///

@@ -79,8 +79,10 @@ proptest! {
         let want = brute_force_shells2(&shells, &lat, &b);
         prop_assert_eq!(sorted2(got.clone()), sorted2(want));
         prop_assert_eq!(st.found as usize, got.len());
-        // Per-row work is the output plus a constant number of slack tests.
-        prop_assert!(st.tested <= st.found + 4 * st.rows * shells.len() as u64 + 4);
+        // Per-row work is the output plus a constant number of tests per
+        // span (one of slack at each end, and lattice points lying exactly
+        // on a boundary circle, which rounding may put on either side).
+        prop_assert!(st.tested <= st.found + 8 * st.rows * shells.len() as u64 + 4);
     }
 
     #[test]

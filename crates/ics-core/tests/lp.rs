@@ -63,3 +63,79 @@ fn projection_contains_every_feasible_point_and_vertices_are_feasible() {
     }
     assert!(checked > 100);
 }
+
+/// The built-in dense simplex against microlp (and clarabel for the
+/// optimal value) on random LPs with equalities, free and bounded
+/// variables: feasible, infeasible and unbounded cases.
+#[test]
+fn dense_simplex_agrees_with_good_lp() {
+    let mut rng = SplitMix64::new(4242);
+    let (mut opt, mut inf, mut unb) = (0, 0, 0);
+    for trial in 0..600 {
+        let n = 2 + (trial % 6);
+        let mut lp = LinearProgram::new(n);
+        for i in 0..n {
+            match rng.int(0, 3) {
+                0 => {}
+                1 => lp.set_bounds(i, rng.uniform(-2.0, 0.0), f64::INFINITY),
+                2 => lp.set_bounds(i, f64::NEG_INFINITY, rng.uniform(0.0, 2.0)),
+                _ => {
+                    let lo = rng.uniform(-2.0, 0.0);
+                    lp.set_bounds(i, lo, lo + rng.uniform(0.0, 3.0));
+                }
+            }
+        }
+        for _ in 0..rng.int(1, 2 * n as i64) {
+            let a: Vec<f64> = (0..n)
+                .map(|_| {
+                    if rng.next_f64() < 0.3 {
+                        0.0
+                    } else {
+                        rng.uniform(-1.0, 1.0)
+                    }
+                })
+                .collect();
+            let cmp = match rng.int(0, 4) {
+                0 => Cmp::Eq,
+                1 | 2 => Cmp::Le,
+                _ => Cmp::Ge,
+            };
+            lp.add_dense(&a, cmp, rng.uniform(-1.0, 1.0));
+        }
+        let c: Vec<f64> = (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        if rng.next_f64() < 0.5 {
+            lp.maximize(c);
+        } else {
+            lp.minimize(c);
+        }
+        let d = lp.solve_with(LpBackend::Dense);
+        let m = lp.solve_with(LpBackend::MicroLp);
+        match (&d, &m) {
+            (LpOutcome::Optimal { x, value }, LpOutcome::Optimal { value: vm, .. }) => {
+                assert!(
+                    lp.violation(x) < 1e-8,
+                    "trial {trial}: violation {}",
+                    lp.violation(x)
+                );
+                assert!(
+                    (value - vm).abs() < 1e-7 * (1.0 + vm.abs()),
+                    "trial {trial}: {value} vs {vm}"
+                );
+                if let LpOutcome::Optimal { value: vc, .. } = lp.solve_with(LpBackend::Clarabel) {
+                    assert!(
+                        (value - vc).abs() < 1e-5 * (1.0 + vc.abs()),
+                        "trial {trial}: clarabel {vc}"
+                    );
+                }
+                opt += 1;
+            }
+            (LpOutcome::Infeasible, LpOutcome::Infeasible) => inf += 1,
+            (LpOutcome::Unbounded, LpOutcome::Unbounded) => unb += 1,
+            _ => panic!("trial {trial}: dense {d:?} vs microlp {m:?}"),
+        }
+    }
+    assert!(
+        opt > 50 && inf > 20 && unb > 20,
+        "opt {opt} inf {inf} unb {unb}"
+    );
+}

@@ -1,6 +1,46 @@
 //! # ics-gripper
 //!
-//! The reconfigurable gripper of thesis chapter 4 (a bare bottom plate and
-//! a top plate with a K×K grid of pins). Grasp enumeration (§4.3) and
-//! in-hand manipulation (§4.4) land here; see the project README for their
-//! status.
+//! The reconfigurable gripper of thesis chapter 4: a bare bottom plate, a
+//! top plate carrying a K×K grid of pins with H discrete heights, and a
+//! continuous jaw separation δ. A part is held by three pin tips (spheres of
+//! radius `pin_radius`) on three faces and by one face resting on the
+//! bottom plate.
+//!
+//! * [`enumerate_grasps`]: every immobilizing grasp (§4.3), with the three
+//!   pruning modes of Table 4.1.
+//! * [`ContactSinusoid`]: the contact sinusoid `E(δ, θ) = δ − A cos(θ − α) − B`
+//!   (eq. 4.4).
+//! * [`verify_grasp`]: an independent re-check of a grasp from the 3D
+//!   geometry.
+//!
+//! Model (as in the thesis): only the pin tips touch the part; pin rods and
+//! the top plate are not modelled. The plate's reaction must fall inside
+//! the bottom face (non-negative weights on its vertices), tips stay out of
+//! the bottom plate, two pins never share a hole, and a contact exactly on
+//! a face's edge counts as inside the face.
+//!
+//! ```
+//! use ics_gripper::{enumerate_grasps, GripperParams, Pruning};
+//! let part = ics_core::shapes::builtin_tetrahedron();
+//! let params = GripperParams { grid: 4, heights: 6, ..GripperParams::default() };
+//! let out = enumerate_grasps(&part, &params, Pruning::Full, &|_| {}).unwrap();
+//! assert!(!out.grasps.is_empty());
+//! assert!(out.grasps.iter().all(|g| g.immobility_margin < 0.0));
+//! ```
+
+mod enumerate;
+mod error;
+mod frame;
+mod grasp;
+mod params;
+mod prune;
+mod sinusoid;
+mod verify;
+
+pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
+pub use error::GripperError;
+pub use frame::{BottomFrame, PinFace, Quadruple};
+pub use grasp::Grasp;
+pub use params::{GripperParams, Pruning};
+pub use sinusoid::ContactSinusoid;
+pub use verify::{verify_grasp, Verification};

@@ -2,16 +2,20 @@
 //!
 //! | name | what | size |
 //! |---|---|---|
-//! | `tetrahedron` | regular tetrahedron | edge 4 |
-//! | `decahedron` | the 10-face test solid: an irregular pentagonal bipyramid (7 vertices, 10 triangular faces) | about 4 across |
-//! | `cube` | cube | edge 3 |
+//! | `tetrahedron` | regular tetrahedron | edge 2.5 |
+//! | `decahedron` | the 10-face test solid: an irregular pentagonal bipyramid (7 vertices, 10 triangular faces) | about 3 across |
+//! | `cube` | cube | edge 2 |
 //! | `triangle` | equilateral triangle, the thesis's robot experiment (§5.5) | side 125 (cm) |
 //! | `quadrilateral` | irregular convex quadrilateral | about 100 across |
 //! | `pentagon` | irregular convex pentagon | about 100 across |
 //!
 //! Solids are sized in grid pitches (the default pitch is 1), so that the
-//! gripper and fixture defaults make sense for them; polygons are in
-//! centimetres, matching the thesis's robots (62 cm diameter).
+//! gripper and fixture defaults make sense for them: on the default 5×5
+//! gripper with 10 pin heights the tetrahedron has 192 immobilizing pin
+//! prototypes and 32,592 shifted configurations, close to the 208 and
+//! 33,868 of the thesis's test (§4.4.3), whose object size is not given.
+//! Polygons are in centimetres, matching the thesis's robots (62 cm
+//! diameter).
 
 use crate::Part;
 use ics_core::shapes;
@@ -32,17 +36,17 @@ pub const BUILTINS: &[BuiltinInfo] = &[
     BuiltinInfo {
         name: "tetrahedron",
         kind: "polyhedron",
-        description: "regular tetrahedron, edge 4",
+        description: "regular tetrahedron, edge 2.5",
     },
     BuiltinInfo {
         name: "decahedron",
         kind: "polyhedron",
-        description: "10-face test solid: irregular pentagonal bipyramid (7 vertices, 10 triangular faces), about 4 across",
+        description: "10-face test solid: irregular pentagonal bipyramid (7 vertices, 10 triangular faces), about 3 across",
     },
     BuiltinInfo {
         name: "cube",
         kind: "polyhedron",
-        description: "cube, edge 3",
+        description: "cube, edge 2",
     },
     BuiltinInfo {
         name: "triangle",
@@ -87,9 +91,9 @@ pub fn builtin(name: &str) -> Option<Part> {
         })
     };
     match name {
-        "tetrahedron" => solid(shapes::regular_tetrahedron(4.0)),
-        "decahedron" => solid(shapes::decahedron(4.0)),
-        "cube" => solid(shapes::cube(3.0)),
+        "tetrahedron" => solid(shapes::builtin_tetrahedron()),
+        "decahedron" => solid(shapes::builtin_decahedron()),
+        "cube" => solid(shapes::builtin_cube()),
         "triangle" => polygon(shapes::equilateral_triangle(125.0)),
         "quadrilateral" => polygon(shapes::irregular_quadrilateral(100.0)),
         "pentagon" => polygon(shapes::irregular_pentagon(100.0)),

@@ -1,12 +1,16 @@
 //! Small linear programs (feasibility and optimum) on top of `good_lp`,
 //! and the projection of a polytope onto a coordinate plane (§3.4.1).
 //!
-//! The default backend is `microlp` (pure Rust simplex); `clarabel`
-//! (interior point) is available as an independent cross-check.
+//! Backends: [`LpBackend::Dense`], the crate's own dense two-phase simplex
+//! ([`DenseSimplex`], the default: fastest on these tiny problems);
+//! `microlp` and `clarabel` through `good_lp`, kept as references (the
+//! tests compare all three).
 
 mod projection;
+mod simplex;
 
 pub use projection::{project_polytope, Projection2};
+pub use simplex::DenseSimplex;
 
 use crate::math::Real;
 use good_lp::{
@@ -39,7 +43,9 @@ pub struct LinearConstraint {
 /// Which solver runs the program.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LpBackend {
-    /// `microlp`, a dense simplex (the default).
+    /// The built-in dense simplex (the default).
+    Dense,
+    /// `microlp` through `good_lp`.
     MicroLp,
     /// `clarabel`, an interior-point conic solver (for cross-checks).
     Clarabel,
@@ -152,15 +158,13 @@ impl LinearProgram {
         self.objective = c;
         self.maximize = false;
     }
-    /// Solve with the default backend (`microlp`).
+    /// Solve with the default backend ([`LpBackend::Dense`]).
     pub fn solve(&self) -> LpOutcome {
-        self.solve_with(LpBackend::MicroLp)
+        self.solve_with(LpBackend::Dense)
     }
     /// Whether the constraints admit a point.
     pub fn is_feasible(&self) -> bool {
-        let mut f = self.clone();
-        f.objective = vec![0.0; self.num_vars()];
-        matches!(f.solve(), LpOutcome::Optimal { .. })
+        DenseSimplex::new(self).is_feasible()
     }
     /// Largest violation of the constraints and bounds at `x`.
     pub fn violation(&self, x: &[Real]) -> Real {
@@ -181,6 +185,9 @@ impl LinearProgram {
     }
     /// Solve with a chosen backend.
     pub fn solve_with(&self, backend: LpBackend) -> LpOutcome {
+        if backend == LpBackend::Dense {
+            return DenseSimplex::new(self).optimize(&self.objective, self.maximize);
+        }
         let n = self.num_vars();
         let mut vars = ProblemVariables::new();
         let xs: Vec<Variable> = (0..n)
@@ -229,6 +236,7 @@ impl LinearProgram {
                 }
                 m.solve().map(|s| xs.iter().map(|v| s.value(*v)).collect())
             }
+            LpBackend::Dense => unreachable!("handled above"),
             LpBackend::Clarabel => {
                 let mut m = problem.using(good_lp::clarabel);
                 m.settings()
@@ -273,6 +281,16 @@ mod tests {
             lp.maximize((0..n).map(|_| rng.uniform(-1.0, 1.0)).collect());
             let a = lp.solve_with(LpBackend::MicroLp);
             let b = lp.solve_with(LpBackend::Clarabel);
+            let d = lp.solve_with(LpBackend::Dense);
+            match (&a, &d) {
+                (LpOutcome::Optimal { value: va, .. }, LpOutcome::Optimal { value: vd, x }) => {
+                    assert!((va - vd).abs() < 1e-7, "dense {vd} vs microlp {va}");
+                    assert!(lp.violation(x) < 1e-9);
+                }
+                (LpOutcome::Infeasible, LpOutcome::Infeasible)
+                | (LpOutcome::Unbounded, LpOutcome::Unbounded) => {}
+                _ => panic!("dense {d:?} vs microlp {a:?}"),
+            }
             match (&a, &b) {
                 (LpOutcome::Optimal { value: va, x }, LpOutcome::Optimal { value: vb, .. }) => {
                     assert!((va - vb).abs() < 1e-6, "{va} vs {vb}");
@@ -297,10 +315,12 @@ mod tests {
         lp.add(vec![(0, 1.0)], Cmp::Ge, 2.0);
         lp.add(vec![(0, 1.0)], Cmp::Le, 1.0);
         assert_eq!(lp.solve(), LpOutcome::Infeasible);
+        assert_eq!(lp.solve_with(LpBackend::MicroLp), LpOutcome::Infeasible);
         assert!(!lp.is_feasible());
         let mut lp = LinearProgram::new(1);
         lp.add(vec![(0, 1.0)], Cmp::Ge, 2.0);
         lp.maximize(vec![1.0]);
         assert_eq!(lp.solve(), LpOutcome::Unbounded);
+        assert_eq!(lp.solve_with(LpBackend::MicroLp), LpOutcome::Unbounded);
     }
 }

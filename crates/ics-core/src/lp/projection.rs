@@ -2,7 +2,7 @@
 //! (the "contour tracking" family of methods cited in §3.4.1): each new
 //! hull edge of the projection is confirmed or split by one LP.
 
-use super::{LinearProgram, LpOutcome};
+use super::{DenseSimplex, LinearProgram, LpOutcome};
 use crate::math::{Point2, Real, Vector2};
 
 /// The projection of a polytope onto a coordinate plane.
@@ -47,13 +47,13 @@ impl Projection2 {
 /// ```
 pub fn project_polytope(lp: &LinearProgram, i: usize, j: usize, tol: Real) -> Option<Projection2> {
     let n = lp.num_vars();
-    let mut q = lp.clone();
+    // One phase 1; every support query restarts from the last basis.
+    let mut solver = DenseSimplex::new(lp);
     let mut support = |d: Vector2| -> Option<Option<Point2>> {
         let mut c = vec![0.0; n];
         c[i] = d.x;
         c[j] = d.y;
-        q.maximize(c);
-        match q.solve() {
+        match solver.optimize(&c, true) {
             LpOutcome::Optimal { x, .. } => Some(Some(Point2::new(x[i], x[j]))),
             LpOutcome::Infeasible => Some(None),
             _ => None,

@@ -1,0 +1,11 @@
+//! Invalid gripper parameters.
+
+use thiserror::Error;
+
+/// Why a gripper query was rejected.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum GripperError {
+    /// A parameter is out of range.
+    #[error("invalid gripper parameter: {0}")]
+    InvalidParameter(String),
+}

@@ -1,0 +1,72 @@
+//! The contact sinusoid of eq. (4.4).
+
+use crate::frame::Quadruple;
+use ics_core::math::Real;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// `E(δ, θ) = δ − A cos(θ − α) − B` (eq. 4.4): the three pins can touch
+/// their face planes simultaneously at orientation θ exactly when
+/// `E(δ, θ) = 0`, and `T(δ, θ)` is non-empty when `E ≥ 0`. Its minimum
+/// `δ₀ = B − A` at `θ₀ = α + π` is the immobilizing configuration
+/// (Lemma 1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ContactSinusoid {
+    /// Amplitude `A = √(C² + S²)`.
+    pub amplitude: Real,
+    /// Phase `α = Arg(C, S)`.
+    pub alpha: Real,
+    /// Offset `B = Σ (μ_i / l_i)(c_i + h_i)`.
+    pub offset: Real,
+}
+
+impl ContactSinusoid {
+    /// The sinusoid for pins at grid positions `pos` (world x, y) with tip
+    /// offsets `h` (height index × height step, so the tip is at `δ − h`).
+    pub fn new(q: &Quadruple, pos: &[[Real; 2]; 3], h: &[Real; 3]) -> Self {
+        let (mut cc, mut ss, mut bb) = (0.0, 0.0, 0.0);
+        for i in 0..3 {
+            let p = &q.pins[i];
+            let w = q.mu[i] / p.l;
+            cc += w * (p.a * pos[i][0] + p.b * pos[i][1]);
+            ss += w * (-p.b * pos[i][0] + p.a * pos[i][1]);
+            bb += w * (p.c + h[i]);
+        }
+        ContactSinusoid {
+            amplitude: cc.hypot(ss),
+            alpha: ss.atan2(cc),
+            offset: bb,
+        }
+    }
+    /// `E(δ, θ)`.
+    pub fn eval(&self, delta: Real, theta: Real) -> Real {
+        delta - self.amplitude * (theta - self.alpha).cos() - self.offset
+    }
+    /// The jaw separation on the curve at orientation θ.
+    pub fn delta_at(&self, theta: Real) -> Real {
+        self.amplitude * (theta - self.alpha).cos() + self.offset
+    }
+    /// The immobilizing orientation `θ₀ = α + π`, wrapped to (−π, π].
+    pub fn theta0(&self) -> Real {
+        ics_core::math::wrap_angle(self.alpha + PI)
+    }
+    /// The immobilizing jaw separation `δ₀ = B − A`.
+    pub fn delta0(&self) -> Real {
+        self.offset - self.amplitude
+    }
+    /// The orientations `θ' ≤ θ₀ ≤ θ''` where `E(δ, θ) = 0` at jaw
+    /// separation `δ` (the range of orientations of `T(δ, θ)` is `[θ', θ'']`),
+    /// or `None` for `δ` outside `[δ₀, δ_max]`.
+    pub fn orientation_range(&self, delta: Real) -> Option<(Real, Real)> {
+        if self.amplitude <= 0.0 {
+            return None;
+        }
+        let c = (delta - self.offset) / self.amplitude; // cos(θ − α)
+        if !(-1.0..=1.0).contains(&c) {
+            return None;
+        }
+        let half = PI - c.acos(); // distance from θ₀
+        let t0 = self.alpha + PI;
+        Some((t0 - half, t0 + half))
+    }
+}
