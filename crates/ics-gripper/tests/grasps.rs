@@ -83,10 +83,10 @@ fn check_all(part: &ConvexPolyhedron, grasps: &[Grasp], p: &GripperParams) {
         assert!(cells[0] != cells[1] && cells[0] != cells[2] && cells[1] != cells[2]);
         for a in 0..2 {
             let vals = [cells[0][a], cells[1][a], cells[2][a]];
-            assert!(vals.iter().max().unwrap() - vals.iter().min().unwrap() <= p.grid as i64 - 1);
+            assert!(vals.iter().max().unwrap() - vals.iter().min().unwrap() < p.grid as i64);
         }
         let hs = [g.pins[0][2], g.pins[1][2], g.pins[2][2]];
-        assert!(hs.iter().max().unwrap() - hs.iter().min().unwrap() <= p.heights as i64 - 1);
+        assert!(hs.iter().max().unwrap() - hs.iter().min().unwrap() < p.heights as i64);
         assert_eq!(g.pins[0], [0, 0, 0]);
         assert!(g.pin_faces[0] < g.pin_faces[1] && g.pin_faces[1] < g.pin_faces[2]);
     }
