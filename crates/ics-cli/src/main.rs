@@ -6,6 +6,7 @@
 mod cmd;
 mod error;
 mod json;
+mod progress;
 mod report;
 
 use clap::{Parser, Subcommand};
@@ -27,6 +28,11 @@ enum Command {
     Part(cmd::part::PartCommand),
     /// Classify the mobility of a body under given finger contacts
     Mobility(cmd::mobility::MobilityArgs),
+    /// Enumerate every immobilizing grasp of the pin-array gripper (thesis §4.3)
+    Grasp(cmd::grasp::GraspArgs),
+    /// Time the planners against the thesis's tables
+    #[command(subcommand)]
+    Bench(cmd::bench::BenchCommand),
     /// Run every capability on the built-in parts and write an HTML report
     Demo(cmd::demo::DemoArgs),
 }
@@ -35,12 +41,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Part(c) => cmd::part::run(c),
         Command::Mobility(a) => cmd::mobility::run(a),
+        Command::Grasp(a) => cmd::grasp::run(a),
+        Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
     }
 }
 
 fn main() {
     std::panic::set_hook(Box::new(|info| {
+        // `ics ... | head`: the reader went away; stop quietly.
+        if info.to_string().contains("Broken pipe") {
+            std::process::exit(0);
+        }
         eprintln!("ics: internal error: {info}");
         eprintln!("This is a bug in ics; please report it with the command that triggered it.");
         std::process::exit(1);

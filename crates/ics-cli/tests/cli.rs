@@ -29,7 +29,7 @@ fn help_lists_every_subcommand() {
     let o = ics(&["--help"]);
     assert!(o.status.success());
     let s = stdout(&o);
-    for c in ["part", "mobility", "demo"] {
+    for c in ["part", "mobility", "grasp", "bench", "demo"] {
         assert!(
             s.lines().any(|l| l.trim_start().starts_with(c)),
             "--help does not list {c}:\n{s}"
@@ -130,7 +130,7 @@ fn demo_writes_a_report() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("index.html"));
     let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
-    for id in ["parts", "mobility", "core"] {
+    for id in ["parts", "mobility", "core", "gripper"] {
         assert!(
             html.contains(&format!("id=\"{id}\"")),
             "section {id} missing"
@@ -148,5 +148,113 @@ fn demo_writes_a_report() {
         }
         assert!(dir.join(rel).exists(), "missing {rel}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn grasp_json_is_consistent() {
+    let o = ics(&[
+        "grasp",
+        "tetrahedron",
+        "--grid",
+        "4",
+        "--heights",
+        "8",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    assert_eq!(v["gripper"]["grid"], 4);
+    assert_eq!(v["gripper"]["heights"], 8);
+    assert_eq!(v["part"]["name"], "tetrahedron");
+    let grasps = v["grasps"].as_array().unwrap();
+    assert_eq!(grasps.len() as u64, v["counts"]["grasps"].as_u64().unwrap());
+    assert!(!grasps.is_empty());
+    let pitch = v["gripper"]["pitch"].as_f64().unwrap();
+    let step = v["gripper"]["height_step"].as_f64().unwrap();
+    for g in grasps {
+        let pins = g["pins"].as_array().unwrap();
+        assert_eq!(pins[0], serde_json::json!([0, 0, 0]));
+        let delta = g["jaw_separation"].as_f64().unwrap();
+        for (pin, tip) in pins.iter().zip(g["pin_tips"].as_array().unwrap()) {
+            let p: Vec<i64> = pin
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_i64().unwrap())
+                .collect();
+            let t: Vec<f64> = tip
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            assert!((t[0] - p[0] as f64 * pitch).abs() < 1e-9);
+            assert!((t[1] - p[1] as f64 * pitch).abs() < 1e-9);
+            assert!((t[2] - (delta - p[2] as f64 * step)).abs() < 1e-9);
+        }
+        let w: f64 = g["equilibrium_weights"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .sum();
+        assert!((w - 1.0).abs() < 1e-9);
+        assert!(g["immobility_margin"].as_f64().unwrap() < 0.0);
+        let faces: Vec<u64> = g["pin_faces"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .collect();
+        assert!(faces[0] < faces[1] && faces[1] < faces[2]);
+    }
+    // Every pruning mode reports the same grasps.
+    let n = ics(&[
+        "grasp",
+        "tetrahedron",
+        "--grid",
+        "4",
+        "--heights",
+        "8",
+        "--json",
+        "--pruning",
+        "none",
+    ]);
+    let vn: serde_json::Value = serde_json::from_str(&stdout(&n)).unwrap();
+    assert_eq!(vn["grasps"], v["grasps"]);
+}
+
+#[test]
+fn grasp_rejects_bad_input() {
+    for args in [
+        vec!["grasp", "tetrahedron", "--grid", "1"],
+        vec!["grasp", "tetrahedron", "--pitch", "-1"],
+        vec!["grasp", "triangle"],
+        vec!["grasp", "data/bad-parts/nonconvex.off"],
+        vec!["grasp", "tetrahedron", "--pruning", "some"],
+    ] {
+        let o = ics(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+    }
+}
+
+#[test]
+fn grasp_writes_pictures() {
+    let dir = std::env::temp_dir().join(format!("ics-grasp-svg-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = ics(&[
+        "grasp",
+        "tetrahedron",
+        "--grid",
+        "3",
+        "--svg",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let n = std::fs::read_dir(&dir).unwrap().count();
+    assert!(n >= 2, "expected grasp pictures, found {n}");
+    assert!(dir.join("grasp-0000.svg").exists() && dir.join("sinusoid-0000.svg").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

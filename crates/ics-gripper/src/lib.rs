@@ -42,5 +42,5 @@ pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use grasp::Grasp;
 pub use params::{GripperParams, Pruning};
-pub use sinusoid::ContactSinusoid;
+pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};

@@ -1,6 +1,9 @@
 //! The contact sinusoid of eq. (4.4).
 
 use crate::frame::Quadruple;
+use crate::grasp::Grasp;
+use crate::params::GripperParams;
+use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::Real;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -69,4 +72,31 @@ impl ContactSinusoid {
         let t0 = self.alpha + PI;
         Some((t0 - half, t0 + half))
     }
+}
+
+/// The quadruple of a grasp (its bottom face and pin faces).
+pub fn grasp_quadruple(
+    part: &ConvexPolyhedron,
+    g: &Grasp,
+    params: &GripperParams,
+) -> Option<Quadruple> {
+    Quadruple::new(part, g.bottom_face, g.pin_faces, params.pin_radius)
+}
+
+/// The contact sinusoid of a grasp, with its pin heights: its minimum is
+/// the grasp's `(θ₀, δ₀)`.
+pub fn grasp_sinusoid(
+    part: &ConvexPolyhedron,
+    g: &Grasp,
+    params: &GripperParams,
+) -> ContactSinusoid {
+    let q = grasp_quadruple(part, g, params).expect("a grasp's faces form a valid quadruple");
+    let pos = [0, 1, 2].map(|i| {
+        [
+            g.pins[i][0] as Real * params.pitch,
+            g.pins[i][1] as Real * params.pitch,
+        ]
+    });
+    let h = [0, 1, 2].map(|i| g.pins[i][2] as Real * params.height_step);
+    ContactSinusoid::new(&q, &pos, &h)
 }

@@ -74,6 +74,8 @@ pub struct Plot {
     pub hlines: Vec<(Real, String)>,
     /// Vertical reference lines `(x, label)`.
     pub vlines: Vec<(Real, String)>,
+    /// Text notes at data coordinates `(x, y, text)`.
+    pub notes: Vec<(Real, Real, String)>,
 }
 
 fn nice_ticks(lo: Real, hi: Real, n: usize) -> Vec<Real> {
@@ -106,6 +108,7 @@ impl Plot {
             yrange: None,
             hlines: Vec::new(),
             vlines: Vec::new(),
+            notes: Vec::new(),
         }
     }
     /// Add a curve.
@@ -248,14 +251,24 @@ impl Plot {
                 }
             }
         }
+        for (x, y, t) in &self.notes {
+            let _ = writeln!(b, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#333\" text-anchor=\"middle\">{}</text>", tx(*x), ty(*y), escape(t));
+        }
         b.push_str("</g>\n");
         // Legend.
+        let longest = self
+            .series
+            .iter()
+            .map(|s| s.label.chars().count())
+            .max()
+            .unwrap_or(0) as Real;
+        let lw = 30.0 + 6.3 * longest;
         let mut ly = mt + 14.0;
         for s in &self.series {
             if s.label.is_empty() {
                 continue;
             }
-            let lx = ml + pw - 150.0;
+            let lx = ml + pw - lw;
             if s.width > 0.0 {
                 let _ = writeln!(b, "<line x1=\"{lx:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-width=\"{:.1}\"/>", ly - 4.0, lx + 18.0, ly - 4.0, s.color, s.width);
             } else {

@@ -1,5 +1,7 @@
 //! Subcommands.
 
+pub mod bench;
 pub mod demo;
+pub mod grasp;
 pub mod mobility;
 pub mod part;

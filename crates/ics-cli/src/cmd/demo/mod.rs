@@ -2,6 +2,7 @@
 //! report folder (index.html plus JSON and SVG files).
 
 mod core;
+mod gripper;
 mod mobility;
 mod parts;
 
@@ -24,10 +25,11 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 3] = [
+    let sections: [(&str, SectionFn); 4] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
+        ("gripper grasps", gripper::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();
