@@ -178,8 +178,7 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
         let grasps: Vec<Value> = set
             .grasps
             .iter()
-            .enumerate()
-            .map(|(_, g)| grasp_json(g))
+            .map(grasp_json)
             .collect();
         crate::json::print(&json!({
             "part": part_json(&name, &part),
