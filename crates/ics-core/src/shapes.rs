@@ -7,11 +7,11 @@ use crate::math::{Point2, Point3, Real};
 use crate::tolerances::Tolerances;
 
 /// Edge length of the built-in tetrahedron (grid pitches).
-pub const TETRAHEDRON_EDGE: Real = 2.5;
+pub const TETRAHEDRON_EDGE: Real = 4.0;
 /// Size of the built-in 10-face solid (grid pitches).
-pub const DECAHEDRON_SIZE: Real = 3.0;
+pub const DECAHEDRON_SIZE: Real = 4.0;
 /// Edge length of the built-in cube (grid pitches).
-pub const CUBE_EDGE: Real = 2.0;
+pub const CUBE_EDGE: Real = 3.0;
 
 /// The built-in tetrahedron (`ics part show tetrahedron`): regular, edge
 /// [`TETRAHEDRON_EDGE`].

@@ -139,3 +139,63 @@ fn dense_simplex_agrees_with_good_lp() {
         "opt {opt} inf {inf} unb {unb}"
     );
 }
+
+/// Equilibrium LPs have dependent equality rows that agree only up to
+/// round-off; the dense simplex must neither stall on them nor accept
+/// genuinely inconsistent ones.
+#[test]
+fn dense_simplex_handles_dependent_equalities() {
+    let mut rng = SplitMix64::new(9);
+    for trial in 0..300 {
+        let n = 6;
+        // A feasible point with positive coordinates.
+        let x0: Vec<f64> = (0..n).map(|_| rng.uniform(0.05, 1.0)).collect();
+        let mut lp = LinearProgram::new(n);
+        for i in 0..n {
+            lp.set_bounds(i, 0.0, f64::INFINITY);
+        }
+        let base: Vec<Vec<f64>> = (0..3)
+            .map(|_| (0..n).map(|_| rng.uniform(-1.0, 1.0)).collect())
+            .collect();
+        let mut rows = base.clone();
+        // Dependent rows: combinations of the base rows, perturbed at 1e-15.
+        for _ in 0..3 {
+            let c: Vec<f64> = (0..3).map(|_| rng.uniform(-2.0, 2.0)).collect();
+            rows.push(
+                (0..n)
+                    .map(|j| {
+                        (0..3).map(|k| c[k] * base[k][j]).sum::<f64>()
+                            * (1.0 + 1e-15 * rng.normal())
+                    })
+                    .collect(),
+            );
+        }
+        for r in &rows {
+            let rhs: f64 = r.iter().zip(&x0).map(|(a, b)| a * b).sum();
+            lp.add_dense(r, Cmp::Eq, rhs);
+        }
+        lp.minimize((0..n).map(|_| rng.uniform(-1.0, 1.0)).collect());
+        let d = lp.solve_with(LpBackend::Dense);
+        match &d {
+            LpOutcome::Optimal { x, .. } => assert!(lp.violation(x) < 1e-8, "trial {trial}"),
+            LpOutcome::Unbounded => {
+                assert_eq!(
+                    lp.solve_with(LpBackend::MicroLp),
+                    LpOutcome::Unbounded,
+                    "trial {trial}"
+                )
+            }
+            LpOutcome::Infeasible | LpOutcome::Failed(_) => {
+                panic!("trial {trial}: feasible LP reported {d:?}")
+            }
+        }
+        // Make one dependent row inconsistent: infeasible.
+        let last = lp.rows.len() - 1;
+        lp.rows[last].rhs += 0.1;
+        assert_eq!(
+            lp.solve_with(LpBackend::Dense),
+            LpOutcome::Infeasible,
+            "trial {trial}"
+        );
+    }
+}

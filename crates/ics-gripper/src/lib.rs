@@ -28,19 +28,25 @@
 //! assert!(out.grasps.iter().all(|g| g.immobility_margin < 0.0));
 //! ```
 
+mod dominance;
 mod enumerate;
 mod error;
 mod frame;
+mod graph;
 mod grasp;
+mod ics;
 mod params;
 mod prune;
 mod sinusoid;
 mod verify;
 
+pub use dominance::{all_pairs, dominance_pairs};
 pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
 pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
+pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node};
 pub use grasp::Grasp;
+pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use params::{GripperParams, Pruning};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 /// spheres of radius `pin_radius`. Lengths are in the part's units.
 ///
 /// Defaults (grid 5, heights 10, pitch 1, height step 1, pin radius 0.25)
-/// suit the built-in solids, which are 2–3 pitches across; heights are
+/// suit the built-in solids, which are about 4 pitches across; heights are
 /// integer multiples of the pitch, as in the thesis.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GripperParams {

@@ -59,7 +59,9 @@ impl ContactSinusoid {
     }
     /// The orientations `θ' ≤ θ₀ ≤ θ''` where `E(δ, θ) = 0` at jaw
     /// separation `δ` (the range of orientations of `T(δ, θ)` is `[θ', θ'']`),
-    /// or `None` for `δ` outside `[δ₀, δ_max]`.
+    /// or `None` for `δ` outside `[δ₀, δ_max]`. The interval is centred on
+    /// [`theta0`](Self::theta0) (in `(−π, π]`), so its ends may lie outside
+    /// `(−π, π]`.
     pub fn orientation_range(&self, delta: Real) -> Option<(Real, Real)> {
         if self.amplitude <= 0.0 {
             return None;
@@ -69,7 +71,7 @@ impl ContactSinusoid {
             return None;
         }
         let half = PI - c.acos(); // distance from θ₀
-        let t0 = self.alpha + PI;
+        let t0 = self.theta0();
         Some((t0 - half, t0 + half))
     }
 }

@@ -104,7 +104,7 @@ fn builtin_grasps_verify() {
         check_all(&part, &g, &p);
     }
     let g = run(&shapes::builtin_tetrahedron(), &p, Pruning::Full);
-    assert_eq!(g.len(), 240);
+    assert_eq!(g.len(), 3312);
     // The cube has no grasp: its side faces are vertical (n · n_i = 0).
     assert!(run(&shapes::builtin_cube(), &p, Pruning::Full).is_empty());
 }

@@ -2,18 +2,20 @@
 //!
 //! | name | what | size |
 //! |---|---|---|
-//! | `tetrahedron` | regular tetrahedron | edge 2.5 |
-//! | `decahedron` | the 10-face test solid: an irregular pentagonal bipyramid (7 vertices, 10 triangular faces) | about 3 across |
-//! | `cube` | cube | edge 2 |
+//! | `tetrahedron` | regular tetrahedron | edge 4 |
+//! | `decahedron` | the 10-face test solid: an irregular pentagonal bipyramid (7 vertices, 10 triangular faces) | about 4 across |
+//! | `cube` | cube | edge 3 |
 //! | `triangle` | equilateral triangle, the thesis's robot experiment (§5.5) | side 125 (cm) |
 //! | `quadrilateral` | irregular convex quadrilateral | about 100 across |
 //! | `pentagon` | irregular convex pentagon | about 100 across |
 //!
 //! Solids are sized in grid pitches (the default pitch is 1), so that the
 //! gripper and fixture defaults make sense for them: on the default 5×5
-//! gripper with 10 pin heights the tetrahedron has 192 immobilizing pin
-//! prototypes and 32,592 shifted configurations, close to the 208 and
-//! 33,868 of the thesis's test (§4.4.3), whose object size is not given.
+//! gripper with 10 pin heights the tetrahedron has 34,368 shifted
+//! immobilizing configurations, close to the 33,868 of the thesis's
+//! manipulation test (§4.4.3), whose object size is not given. (A smaller
+//! part has maximum ICS regions too small to contain the configurations of
+//! other pin triples, so no in-hand manipulation is possible.)
 //! Polygons are in centimetres, matching the thesis's robots (62 cm
 //! diameter).
 
@@ -36,17 +38,17 @@ pub const BUILTINS: &[BuiltinInfo] = &[
     BuiltinInfo {
         name: "tetrahedron",
         kind: "polyhedron",
-        description: "regular tetrahedron, edge 2.5",
+        description: "regular tetrahedron, edge 4",
     },
     BuiltinInfo {
         name: "decahedron",
         kind: "polyhedron",
-        description: "10-face test solid: irregular pentagonal bipyramid (7 vertices, 10 triangular faces), about 3 across",
+        description: "10-face test solid: irregular pentagonal bipyramid (7 vertices, 10 triangular faces), about 4 across",
     },
     BuiltinInfo {
         name: "cube",
         kind: "polyhedron",
-        description: "cube, edge 2",
+        description: "cube, edge 3",
     },
     BuiltinInfo {
         name: "triangle",

@@ -175,11 +175,7 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     }
     let c = set.counts;
     if a.json {
-        let grasps: Vec<Value> = set
-            .grasps
-            .iter()
-            .map(grasp_json)
-            .collect();
+        let grasps: Vec<Value> = set.grasps.iter().map(grasp_json).collect();
         crate::json::print(&json!({
             "part": part_json(&name, &part),
             "gripper": gripper_json(&params),

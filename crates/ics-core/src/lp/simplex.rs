@@ -102,7 +102,51 @@ impl DenseSimplex {
             a[col] = 1.0;
             rows.push((a, Cmp::Le, ub));
         }
-        // Make every rhs non-negative.
+        // Scale every row to unit largest coefficient, drop negligible
+        // coefficients, and make every rhs non-negative.
+        for (a, _, rhs) in rows.iter_mut() {
+            let m = a.iter().fold(0.0, |m: Real, v| m.max(v.abs()));
+            if m > 0.0 {
+                for v in a.iter_mut() {
+                    *v /= m;
+                    if v.abs() < 1e-14 {
+                        *v = 0.0;
+                    }
+                }
+                *rhs /= m;
+            }
+        }
+        scale = 1.0;
+        // Drop numerically redundant equalities (rank-deficient systems,
+        // such as equilibrium equations whose torque rows depend on each
+        // other, otherwise leave round-off rows that wreck the pivoting).
+        // An inconsistent dependent row makes the problem infeasible.
+        let mut basis_rows: Vec<(Vec<Real>, Real)> = Vec::new();
+        let mut inconsistent = false;
+        rows.retain(|(a, cmp, rhs)| {
+            if *cmp != Cmp::Eq {
+                return true;
+            }
+            let mut r = a.clone();
+            let mut rr = *rhs;
+            for (q, qr) in &basis_rows {
+                let d: Real = r.iter().zip(q).map(|(x, y)| x * y).sum();
+                for (x, y) in r.iter_mut().zip(q) {
+                    *x -= d * y;
+                }
+                rr -= d * qr;
+            }
+            let nr = r.iter().map(|x| x * x).sum::<Real>().sqrt();
+            if nr > 1e-9 {
+                basis_rows.push((r.iter().map(|x| x / nr).collect(), rr / nr));
+                true
+            } else {
+                if rr.abs() > 1e-7 {
+                    inconsistent = true;
+                }
+                false
+            }
+        });
         for (a, cmp, rhs) in rows.iter_mut() {
             if *rhs < 0.0 {
                 for v in a.iter_mut() {
@@ -168,7 +212,7 @@ impl DenseSimplex {
         me.set_objective(&cost);
         let _ = me.iterate(width - 1);
         let infeas = -me.tab[m * width + width - 1];
-        me.feasible = infeas <= 1e-9 * (1.0 + scale);
+        me.feasible = !inconsistent && infeas <= 1e-9 * (1.0 + scale);
         if me.feasible {
             // Drive artificials out of the basis where possible.
             for i in 0..m {
@@ -235,6 +279,10 @@ impl DenseSimplex {
     fn iterate(&mut self, limit: usize) -> bool {
         let w = self.width;
         let m = self.rows;
+        // Rows start scaled to unit size, so an absolute pivot threshold
+        // keeps eliminated (redundant) rows, whose entries are round-off,
+        // from ever becoming pivot rows.
+        let piv_tol = 1e-9;
         let mut guard = 0;
         loop {
             guard += 1;
@@ -245,27 +293,36 @@ impl DenseSimplex {
             let Some(c) = (0..limit).find(|&j| obj[j] < -self.eps) else {
                 return true;
             };
+            // Ratio test; among (nearly) tied rows take the largest pivot.
+            let mut min_ratio = Real::INFINITY;
+            for i in 0..m {
+                let a = self.tab[i * w + c];
+                if a > piv_tol {
+                    min_ratio = min_ratio.min(self.tab[i * w + w - 1].max(0.0) / a);
+                }
+            }
+            if !min_ratio.is_finite() {
+                return false;
+            }
+            let slack = 1e-12 * (1.0 + min_ratio.abs());
             let mut best: Option<(Real, usize)> = None;
             for i in 0..m {
                 let a = self.tab[i * w + c];
-                if a > 1e-11 {
-                    let ratio = self.tab[i * w + w - 1] / a;
-                    match best {
-                        None => best = Some((ratio, i)),
-                        Some((br, bi)) => {
-                            if ratio < br - 1e-13
-                                || (ratio <= br + 1e-13 && self.basis[i] < self.basis[bi])
-                            {
-                                best = Some((ratio, i));
-                            }
+                if a > piv_tol && self.tab[i * w + w - 1].max(0.0) / a <= min_ratio + slack {
+                    let better = match best {
+                        None => true,
+                        Some((ba, bi)) => {
+                            a > ba * (1.0 + 1e-9)
+                                || (a >= ba * (1.0 - 1e-9) && self.basis[i] < self.basis[bi])
                         }
+                    };
+                    if better {
+                        best = Some((a, i));
                     }
                 }
             }
-            match best {
-                None => return false,
-                Some((_, r)) => self.pivot(r, c),
-            }
+            let (_, r) = best.expect("a row attains the minimum ratio");
+            self.pivot(r, c);
         }
     }
 

@@ -1,0 +1,469 @@
+//! The capture graph of §4.4.2: its nodes are the immobilizing
+//! configurations of all shifts of all immobilizing prototypes on the K×K
+//! plate, and there is an edge `s → s'` when `s` lies in the maximum ICS
+//! region of `s'` (closing the jaws of `s'` from δ*' brings an object at
+//! `s` to `s'`).
+//!
+//! A shift moves the three pins together on the plate (§4.4.2.1).
+//! Raising all three pin heights together only raises the jaw separations
+//! and leaves the object configuration unchanged, so each node uses the
+//! lowest heights (the lowest pin at height index 0).
+
+use crate::dominance::dominance_pairs;
+use crate::grasp::Grasp;
+use crate::ics::GraspIcs;
+use crate::params::GripperParams;
+use ics_core::geometry::ConvexPolyhedron;
+use ics_core::math::{Real, Vector2};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::{BTreeMap, VecDeque};
+use std::time::Instant;
+
+/// How edges are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EdgeMethod {
+    /// Per pair of orientation layers, 3D dominance (Fig. 4.12).
+    Dominance,
+    /// Test every pair of nodes directly (the reference).
+    AllPairs,
+}
+
+/// A node: grasp `grasp` shifted so that pin 1 is at plate cell `cell`,
+/// with every pin height raised by `lift` (and the jaw separations by
+/// `lift · height_step`) so that the lowest pin has height index 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Node {
+    /// Index into [`CaptureGraph::grasps`].
+    pub grasp: u32,
+    /// Plate cell `[column, row]` of pin 1.
+    pub cell: [i32; 2],
+    /// Height shift.
+    pub lift: i32,
+}
+
+/// Sizes and timings of a capture graph.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct GraphStats {
+    /// Distinct pin-position prototypes.
+    pub prototypes: usize,
+    /// Immobilizing grasps (prototypes with heights).
+    pub grasps: usize,
+    /// Nodes (shifted configurations).
+    pub nodes: usize,
+    /// Edges.
+    pub edges: usize,
+    /// Pairs of orientation layers examined.
+    pub layer_pairs: usize,
+    /// Seconds spent computing δ* and the orientation ranges.
+    pub ics_seconds: Real,
+    /// Seconds spent finding the edges.
+    pub edge_seconds: Real,
+}
+
+/// The capture graph.
+#[derive(Clone, Debug)]
+pub struct CaptureGraph {
+    /// Gripper parameters.
+    pub params: GripperParams,
+    /// The grasps (prototypes with heights), pin 1 at the origin.
+    pub grasps: Vec<Grasp>,
+    /// Their ICS regions.
+    pub ics: Vec<GraspIcs>,
+    /// The nodes.
+    pub nodes: Vec<Node>,
+    offsets: Vec<usize>,
+    targets: Vec<u32>,
+    /// Sizes and timings.
+    pub stats: GraphStats,
+}
+
+/// An object configuration: the object frame of the bottom face at
+/// `(x, y)` rotated by θ, with the bottom face on the plate.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    /// The bottom face.
+    pub bottom_face: usize,
+    /// x.
+    pub x: Real,
+    /// y.
+    pub y: Real,
+    /// θ.
+    pub theta: Real,
+}
+
+fn span(v: [i64; 3]) -> (i64, i64) {
+    (*v.iter().min().expect("3"), *v.iter().max().expect("3"))
+}
+
+impl CaptureGraph {
+    /// Build the graph from the grasps of `part` (as returned by
+    /// [`enumerate_grasps`](crate::enumerate_grasps)).
+    pub fn build(
+        part: &ConvexPolyhedron,
+        params: &GripperParams,
+        grasps: &[Grasp],
+        method: EdgeMethod,
+    ) -> Self {
+        let t0 = Instant::now();
+        let pairs: Vec<(Grasp, GraspIcs)> = grasps
+            .par_iter()
+            .filter_map(|g| GraspIcs::new(part, g, params).map(|i| (g.clone(), i)))
+            .collect();
+        let (grasps, ics): (Vec<Grasp>, Vec<GraspIcs>) = pairs.into_iter().unzip();
+        let ics_seconds = t0.elapsed().as_secs_f64();
+        let k = params.grid as i64;
+        let h = params.heights as i64;
+        // Nodes, grouped per grasp.
+        let mut nodes = Vec::new();
+        let mut first_node = Vec::with_capacity(grasps.len() + 1);
+        let mut cell_ranges = Vec::with_capacity(grasps.len());
+        for (gi, g) in grasps.iter().enumerate() {
+            first_node.push(nodes.len());
+            let (c0, c1) = span([g.pins[0][0], g.pins[1][0], g.pins[2][0]]);
+            let (r0, r1) = span([g.pins[0][1], g.pins[1][1], g.pins[2][1]]);
+            let (h0, h1) = span([g.pins[0][2], g.pins[1][2], g.pins[2][2]]);
+            debug_assert!(h1 - h0 < h);
+            cell_ranges.push(([-c0, k - 1 - c1], [-r0, k - 1 - r1], [-h0, -h0]));
+            for cy in -r0..=(k - 1 - r1) {
+                for cx in -c0..=(k - 1 - c1) {
+                    nodes.push(Node {
+                        grasp: gi as u32,
+                        cell: [cx as i32, cy as i32],
+                        lift: -h0 as i32,
+                    });
+                }
+            }
+        }
+        first_node.push(nodes.len());
+        let mut g = CaptureGraph {
+            params: *params,
+            grasps,
+            ics,
+            nodes,
+            offsets: Vec::new(),
+            targets: Vec::new(),
+            stats: GraphStats::default(),
+        };
+        let t1 = Instant::now();
+        let (edges, layer_pairs) = match method {
+            EdgeMethod::Dominance => g.edges_by_dominance(&first_node, &cell_ranges),
+            EdgeMethod::AllPairs => (g.edges_all_pairs(), 0),
+        };
+        // CSR.
+        let n = g.nodes.len();
+        let mut count = vec![0usize; n + 1];
+        for &(a, _) in &edges {
+            count[a as usize + 1] += 1;
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        let mut targets = vec![0u32; edges.len()];
+        let mut fill = count.clone();
+        for &(a, b) in &edges {
+            targets[fill[a as usize]] = b;
+            fill[a as usize] += 1;
+        }
+        for i in 0..n {
+            targets[count[i]..count[i + 1]].sort_unstable();
+        }
+        g.offsets = count;
+        g.targets = targets;
+        let mut protos: Vec<_> = g
+            .grasps
+            .iter()
+            .map(|x| (x.bottom_face, x.pin_faces, x.cells()))
+            .collect();
+        protos.sort();
+        protos.dedup();
+        g.stats = GraphStats {
+            prototypes: protos.len(),
+            grasps: g.grasps.len(),
+            nodes: n,
+            edges: edges.len(),
+            layer_pairs,
+            ics_seconds,
+            edge_seconds: t1.elapsed().as_secs_f64(),
+        };
+        g
+    }
+
+    /// The configuration of a node.
+    pub fn config(&self, n: usize) -> Config {
+        let nd = self.nodes[n];
+        let g = &self.grasps[nd.grasp as usize];
+        Config {
+            bottom_face: g.bottom_face,
+            x: g.object_xy[0] + nd.cell[0] as Real * self.params.pitch,
+            y: g.object_xy[1] + nd.cell[1] as Real * self.params.pitch,
+            theta: g.theta,
+        }
+    }
+    /// The jaw separation δ₀ that immobilizes the object at the node.
+    pub fn delta0(&self, n: usize) -> Real {
+        let nd = self.nodes[n];
+        self.ics[nd.grasp as usize].delta0 + nd.lift as Real * self.params.height_step
+    }
+    /// The jaw separation δ* of the node's maximum ICS.
+    pub fn delta_star(&self, n: usize) -> Real {
+        let nd = self.nodes[n];
+        self.ics[nd.grasp as usize].delta_star + nd.lift as Real * self.params.height_step
+    }
+    /// The absolute pins `[column, row, height]` of a node.
+    pub fn pins(&self, n: usize) -> [[i64; 3]; 3] {
+        let nd = self.nodes[n];
+        let g = &self.grasps[nd.grasp as usize];
+        g.pins.map(|p| {
+            [
+                p[0] + nd.cell[0] as i64,
+                p[1] + nd.cell[1] as i64,
+                p[2] + nd.lift as i64,
+            ]
+        })
+    }
+    /// Edges out of a node: the nodes whose maximum ICS contains it.
+    pub fn successors(&self, n: usize) -> &[u32] {
+        &self.targets[self.offsets[n]..self.offsets[n + 1]]
+    }
+    /// All edges `(from, to)`.
+    pub fn edges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        (0..self.nodes.len())
+            .flat_map(move |a| self.successors(a).iter().map(move |&b| (a, b as usize)))
+    }
+
+    /// The direct test: is configuration `c` inside the maximum ICS of
+    /// node `b` (θ in its orientation range at δ*, and `(x, y)` inside the
+    /// triangle `T(δ*, θ)`)? It uses the same arithmetic as the dominance
+    /// method, so that both give identical edge sets.
+    pub fn in_ics(&self, c: &Config, b: usize) -> bool {
+        let nb = self.nodes[b];
+        let gb = &self.grasps[nb.grasp as usize];
+        if gb.bottom_face != c.bottom_face {
+            return false;
+        }
+        let ics = &self.ics[nb.grasp as usize];
+        if ics.in_range(c.theta).is_none() {
+            return false;
+        }
+        let (u, base) = triangle_base(ics, c.theta);
+        let sh = Vector2::new(nb.cell[0] as Real, nb.cell[1] as Real) * self.params.pitch;
+        let p = Vector2::new(c.x, c.y);
+        (0..3).all(|k| u[k].dot(&p) >= base[k] + u[k].dot(&sh))
+    }
+
+    /// The nearest node to a configuration (same bottom face when given),
+    /// by `|Δx|² + |Δy|² + (ρ Δθ)²` with ρ = `radius`.
+    pub fn nearest(
+        &self,
+        x: Real,
+        y: Real,
+        theta: Real,
+        bottom_face: Option<usize>,
+        radius: Real,
+    ) -> Option<usize> {
+        (0..self.nodes.len())
+            .filter(|&n| bottom_face.is_none_or(|f| self.config(n).bottom_face == f))
+            .min_by(|&a, &b| {
+                let d = |n: usize| {
+                    let c = self.config(n);
+                    let dt = ics_core::math::wrap_angle(c.theta - theta);
+                    (c.x - x).powi(2) + (c.y - y).powi(2) + (radius * dt).powi(2)
+                };
+                d(a).total_cmp(&d(b))
+                    .then(self.delta0(a).total_cmp(&self.delta0(b)))
+            })
+    }
+
+    /// A shortest plan from node `from` to node `to` (breadth-first
+    /// search): the list of nodes visited, `from` first.
+    pub fn shortest_path(&self, from: usize, to: usize) -> Option<Vec<usize>> {
+        let n = self.nodes.len();
+        let mut prev = vec![u32::MAX; n];
+        let mut q = VecDeque::new();
+        prev[from] = from as u32;
+        q.push_back(from);
+        while let Some(a) = q.pop_front() {
+            if a == to {
+                let mut path = vec![to];
+                let mut c = to;
+                while c != from {
+                    c = prev[c] as usize;
+                    path.push(c);
+                }
+                path.reverse();
+                return Some(path);
+            }
+            for &b in self.successors(a) {
+                if prev[b as usize] == u32::MAX {
+                    prev[b as usize] = a as u32;
+                    q.push_back(b as usize);
+                }
+            }
+        }
+        None
+    }
+
+    /// Breadth-first distances from `from` (`u32::MAX` when unreachable).
+    pub fn distances(&self, from: usize) -> Vec<u32> {
+        let mut dist = vec![u32::MAX; self.nodes.len()];
+        let mut q = VecDeque::new();
+        dist[from] = 0;
+        q.push_back(from);
+        while let Some(a) = q.pop_front() {
+            for &b in self.successors(a) {
+                if dist[b as usize] == u32::MAX {
+                    dist[b as usize] = dist[a] + 1;
+                    q.push_back(b as usize);
+                }
+            }
+        }
+        dist
+    }
+
+    fn edges_all_pairs(&self) -> Vec<(u32, u32)> {
+        let n = self.nodes.len();
+        (0..n)
+            .into_par_iter()
+            .flat_map_iter(|a| {
+                let c = self.config(a);
+                (0..n)
+                    .filter(move |&b| b != a && self.in_ics(&c, b))
+                    .map(move |b| (a as u32, b as u32))
+            })
+            .collect()
+    }
+
+    /// Per pair of orientation layers (prototypes with the same bottom
+    /// face), points of layer A against triangles of layer B.
+    fn edges_by_dominance(
+        &self,
+        first_node: &[usize],
+        cells: &[([i64; 2], [i64; 2], [i64; 2])],
+    ) -> (Vec<(u32, u32)>, usize) {
+        // Layers: grasps with the same (bottom face, pin faces, cells).
+        type LayerKey = (usize, [usize; 3], [[i64; 2]; 3]);
+        let mut layers: BTreeMap<LayerKey, Vec<usize>> = BTreeMap::new();
+        for (gi, g) in self.grasps.iter().enumerate() {
+            layers
+                .entry((g.bottom_face, g.pin_faces, g.cells()))
+                .or_default()
+                .push(gi);
+        }
+        let layers: Vec<(usize, Vec<usize>)> = layers.into_iter().map(|(k, v)| (k.0, v)).collect();
+        let mut pairs = Vec::new();
+        for (ia, (fa, _)) in layers.iter().enumerate() {
+            for (ib, (fb, _)) in layers.iter().enumerate() {
+                if fa == fb {
+                    pairs.push((ia, ib));
+                }
+            }
+        }
+        let pitch = self.params.pitch;
+        let chunks: Vec<Vec<(u32, u32)>> = pairs
+            .par_iter()
+            .map(|&(ia, ib)| {
+                let mut out = Vec::new();
+                let la = &layers[ia].1;
+                let lb = &layers[ib].1;
+                let theta_a = self.grasps[la[0]].theta;
+                // Triangles of B at θ_A, for the grasps whose range has θ_A.
+                let mut u = [Vector2::zeros(); 3];
+                let mut tris: Vec<[Real; 3]> = Vec::new();
+                let mut tri_owner: Vec<(usize, [i64; 2])> = Vec::new();
+                for &gb in lb {
+                    let ics = &self.ics[gb];
+                    if ics.in_range(theta_a).is_none() {
+                        continue;
+                    }
+                    // All grasps of a layer share their faces, so the edge
+                    // normals u (at θ_A) are the same for all of them.
+                    let (uu, base) = triangle_base(ics, theta_a);
+                    u = uu;
+                    let (cx, cy, _) = cells[gb];
+                    for sy in cy[0]..=cy[1] {
+                        for sx in cx[0]..=cx[1] {
+                            let sh = Vector2::new(sx as Real, sy as Real) * pitch;
+                            tris.push([0, 1, 2].map(|k| base[k] + u[k].dot(&sh)));
+                            tri_owner.push((gb, [sx, sy]));
+                        }
+                    }
+                }
+                if tris.is_empty() {
+                    return out;
+                }
+                let mut pts: Vec<[Real; 3]> = Vec::new();
+                let mut pt_owner: Vec<(usize, [i64; 2])> = Vec::new();
+                for &ga in la {
+                    let g = &self.grasps[ga];
+                    let (cx, cy, _) = cells[ga];
+                    for sy in cy[0]..=cy[1] {
+                        for sx in cx[0]..=cx[1] {
+                            let p = Vector2::new(
+                                g.object_xy[0] + sx as Real * pitch,
+                                g.object_xy[1] + sy as Real * pitch,
+                            );
+                            pts.push([u[0].dot(&p), u[1].dot(&p), u[2].dot(&p)]);
+                            pt_owner.push((ga, [sx, sy]));
+                        }
+                    }
+                }
+                dominance_pairs(&pts, &tris, &mut |p, t| {
+                    let (ga, ca) = pt_owner[p];
+                    let (gb, cb) = tri_owner[t];
+                    self.expand(first_node, cells, ga, ca, gb, cb, &mut out);
+                });
+                out
+            })
+            .collect();
+        let total: usize = chunks.iter().map(|c| c.len()).sum();
+        let mut edges = Vec::with_capacity(total);
+        for c in chunks {
+            edges.extend(c);
+        }
+        (edges, pairs.len())
+    }
+
+    /// The edge between the nodes of two shifted grasps.
+    #[allow(clippy::too_many_arguments)]
+    fn expand(
+        &self,
+        first_node: &[usize],
+        cells: &[([i64; 2], [i64; 2], [i64; 2])],
+        ga: usize,
+        ca: [i64; 2],
+        gb: usize,
+        cb: [i64; 2],
+        out: &mut Vec<(u32, u32)>,
+    ) {
+        let index = |g: usize, c: [i64; 2]| -> (usize, usize) {
+            let (cx, _, lh) = cells[g];
+            let nl = (lh[1] - lh[0] + 1) as usize;
+            let ncx = (cx[1] - cx[0] + 1) as usize;
+            let (_, cy, _) = cells[g];
+            let row = (c[1] - cy[0]) as usize;
+            let col = (c[0] - cx[0]) as usize;
+            (first_node[g] + (row * ncx + col) * nl, nl)
+        };
+        let (a, _) = index(ga, ca);
+        let (b, _) = index(gb, cb);
+        if a != b {
+            out.push((a as u32, b as u32));
+        }
+    }
+}
+
+/// The inward unit normals `u_k` of `T(δ*, θ)` and the offsets `y_k` with
+/// `T = {p : u_k · p ≥ y_k}` for the grasp's own placement (pin 1 at the
+/// origin), boundary included with a 1e-9 tolerance.
+fn triangle_base(ics: &GraspIcs, th: Real) -> ([Vector2; 3], [Real; 3]) {
+    let u = [0, 1, 2].map(|k| {
+        let (s, c) = (th + ics.lines[k].alpha).sin_cos();
+        Vector2::new(c, s)
+    });
+    let base = [0, 1, 2].map(|k| {
+        let l = &ics.lines[k];
+        u[k].x * l.q[0] + u[k].y * l.q[1] - l.d * ics.delta_star + l.e - 1e-9
+    });
+    (u, base)
+}
