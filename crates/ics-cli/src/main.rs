@@ -30,6 +30,8 @@ enum Command {
     Mobility(cmd::mobility::MobilityArgs),
     /// Enumerate every immobilizing grasp of the pin-array gripper (thesis §4.3)
     Grasp(cmd::grasp::GraspArgs),
+    /// Plan in-hand manipulation with the gripper over the capture graph (thesis §4.4)
+    Manipulate(cmd::manipulate::ManipulateArgs),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -42,6 +44,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Part(c) => cmd::part::run(c),
         Command::Mobility(a) => cmd::mobility::run(a),
         Command::Grasp(a) => cmd::grasp::run(a),
+        Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
     }

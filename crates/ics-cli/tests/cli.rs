@@ -29,7 +29,7 @@ fn help_lists_every_subcommand() {
     let o = ics(&["--help"]);
     assert!(o.status.success());
     let s = stdout(&o);
-    for c in ["part", "mobility", "grasp", "bench", "demo"] {
+    for c in ["part", "mobility", "grasp", "manipulate", "bench", "demo"] {
         assert!(
             s.lines().any(|l| l.trim_start().starts_with(c)),
             "--help does not list {c}:\n{s}"
@@ -130,7 +130,7 @@ fn demo_writes_a_report() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("index.html"));
     let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
-    for id in ["parts", "mobility", "core", "gripper"] {
+    for id in ["parts", "mobility", "core", "gripper", "manipulation"] {
         assert!(
             html.contains(&format!("id=\"{id}\"")),
             "section {id} missing"
@@ -257,4 +257,84 @@ fn grasp_writes_pictures() {
     assert!(n >= 2, "expected grasp pictures, found {n}");
     assert!(dir.join("grasp-0000.svg").exists() && dir.join("sinusoid-0000.svg").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn grasp_with_ics_reports_delta_star() {
+    let o = ics(&[
+        "grasp",
+        "tetrahedron",
+        "--grid",
+        "4",
+        "--with-ics",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for g in v["grasps"].as_array().unwrap() {
+        let d0 = g["jaw_separation"].as_f64().unwrap();
+        let ds = g["delta_star"].as_f64().unwrap();
+        assert!(ds >= d0 - 1e-12);
+        let r = g["theta_range"].as_array().unwrap();
+        assert!(r[0].as_f64().unwrap() <= r[1].as_f64().unwrap());
+    }
+}
+
+#[test]
+fn manipulate_plans_between_nodes_and_poses() {
+    let o = ics(&[
+        "manipulate",
+        "tetrahedron",
+        "--grid",
+        "4",
+        "--heights",
+        "6",
+        "--from",
+        "node:0",
+        "--to",
+        "node:0",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["graph"]["nodes"].as_u64().unwrap() > 1000);
+    assert!(v["graph"]["edges"].as_u64().unwrap() > 0);
+    assert_eq!(v["steps"], 0);
+    let plan = v["plan"].as_array().unwrap();
+    assert_eq!(plan.len(), 1);
+    let step = &plan[0];
+    assert!(step["open_to"].as_f64().unwrap() >= step["close_to"].as_f64().unwrap());
+    assert_eq!(step["pins"].as_array().unwrap().len(), 3);
+    // A pose: the nearest configuration is picked and reported.
+    let o = ics(&[
+        "manipulate",
+        "tetrahedron",
+        "--grid",
+        "4",
+        "--heights",
+        "6",
+        "--from",
+        "1.5,1.5,0.3",
+        "--to",
+        "node:3",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["from"]["requested"], serde_json::json!([1.5, 1.5, 0.3]));
+    assert!(v["from"]["node"].is_u64());
+    // Bad poses are input errors.
+    for bad in ["1,2", "node:x", "node:99999999", "a,b,c"] {
+        let o = ics(&[
+            "manipulate",
+            "tetrahedron",
+            "--grid",
+            "4",
+            "--from",
+            bad,
+            "--to",
+            "node:0",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {}", stderr(&o));
+    }
 }

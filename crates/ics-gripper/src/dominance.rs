@@ -23,6 +23,14 @@ struct Item {
     is_point: bool,
 }
 
+/// Reusable buffers for [`dominance_pairs_with`].
+#[derive(Default)]
+pub struct DominanceScratch {
+    items: Vec<Item>,
+    merge: Vec<Item>,
+    active: Vec<(Real, u32)>,
+}
+
 /// Every `(point, triangle)` index pair with `points[p][k] ≥ tris[t][k]`
 /// for all `k`, by divide and conquer. The pairs come in no particular
 /// order.
@@ -41,44 +49,78 @@ pub fn dominance_pairs(
     tris: &[[Real; 3]],
     out: &mut impl FnMut(usize, usize),
 ) {
-    let mut items: Vec<Item> = Vec::with_capacity(points.len() + tris.len());
+    dominance_pairs_with(points, tris, &mut DominanceScratch::default(), out);
+}
+
+/// [`dominance_pairs`] with caller-provided buffers.
+///
+/// Items are sorted by the first coordinate (triangles first at ties);
+/// the recursion splits at the median, and on the way back merges each
+/// half into order of the second coordinate (merge sort). During a merge
+/// every triangle of the left half precedes every point of the right half
+/// in the first coordinate, so sweeping the merge in order of the second
+/// coordinate — inserting left triangles into a list sorted by the third,
+/// and walking that list's prefix for each right point — reports exactly
+/// the pairs split by the median, each query touching only its output.
+pub fn dominance_pairs_with(
+    points: &[[Real; 3]],
+    tris: &[[Real; 3]],
+    sc: &mut DominanceScratch,
+    out: &mut impl FnMut(usize, usize),
+) {
+    sc.items.clear();
     for (i, t) in tris.iter().enumerate() {
-        items.push(Item {
+        sc.items.push(Item {
             key: *t,
             index: i as u32,
             is_point: false,
         });
     }
     for (i, p) in points.iter().enumerate() {
-        items.push(Item {
+        sc.items.push(Item {
             key: *p,
             index: i as u32,
             is_point: true,
         });
     }
-    // Sort by the first coordinate; at ties triangles come first, so every
-    // triangle before a point has y₀ ≤ x₀.
-    items.sort_by(|a, b| {
+    sc.items.sort_unstable_by(|a, b| {
         a.key[0]
             .total_cmp(&b.key[0])
             .then(a.is_point.cmp(&b.is_point))
     });
-    let mut scratch_t: Vec<Item> = Vec::new();
-    let mut scratch_p: Vec<Item> = Vec::new();
-    let mut active: Vec<(Real, u32)> = Vec::new();
-    solve(&items, out, &mut scratch_t, &mut scratch_p, &mut active);
+    let n = sc.items.len();
+    sc.merge.clear();
+    sc.merge.resize(
+        n,
+        Item {
+            key: [0.0; 3],
+            index: 0,
+            is_point: false,
+        },
+    );
+    solve(&mut sc.items, &mut sc.merge, &mut sc.active, out);
+}
+
+/// Ties in the second coordinate: triangles before points, so that a
+/// triangle with `y₁ = x₁` is active when the point is queried.
+fn before(a: &Item, b: &Item) -> bool {
+    match a.key[1].total_cmp(&b.key[1]) {
+        std::cmp::Ordering::Less => true,
+        std::cmp::Ordering::Greater => false,
+        std::cmp::Ordering::Equal => !a.is_point && b.is_point,
+    }
 }
 
 fn solve(
-    items: &[Item],
-    out: &mut impl FnMut(usize, usize),
-    ts: &mut Vec<Item>,
-    ps: &mut Vec<Item>,
+    items: &mut [Item],
+    buf: &mut [Item],
     active: &mut Vec<(Real, u32)>,
+    out: &mut impl FnMut(usize, usize),
 ) {
     let n = items.len();
-    if n <= 24 {
-        for (j, p) in items.iter().enumerate() {
+    if n <= 16 {
+        for j in 0..n {
+            let p = items[j];
             if !p.is_point {
                 continue;
             }
@@ -88,38 +130,55 @@ fn solve(
                 }
             }
         }
+        // Leave the slice sorted by the second coordinate for the merge.
+        items.sort_unstable_by(|a, b| {
+            if before(a, b) {
+                std::cmp::Ordering::Less
+            } else if before(b, a) {
+                std::cmp::Ordering::Greater
+            } else {
+                std::cmp::Ordering::Equal
+            }
+        });
         return;
     }
     let mid = n / 2;
-    solve(&items[..mid], out, ts, ps, active);
-    solve(&items[mid..], out, ts, ps, active);
-    // Every triangle on the left is below every point on the right in the
-    // first coordinate; match the other two coordinates by a sweep.
-    ts.clear();
-    ts.extend(items[..mid].iter().filter(|i| !i.is_point));
-    ps.clear();
-    ps.extend(items[mid..].iter().filter(|i| i.is_point));
-    if ts.is_empty() || ps.is_empty() {
-        return;
+    {
+        let (l, r) = items.split_at_mut(mid);
+        let (bl, br) = buf.split_at_mut(mid);
+        solve(l, bl, active, out);
+        solve(r, br, active, out);
     }
-    ts.sort_by(|a, b| a.key[1].total_cmp(&b.key[1]));
-    ps.sort_by(|a, b| a.key[1].total_cmp(&b.key[1]));
+    // Merge by the second coordinate; left triangles become active, right
+    // points query.
     active.clear();
-    let mut k = 0;
-    for p in ps.iter() {
-        while k < ts.len() && ts[k].key[1] <= p.key[1] {
-            let v = (ts[k].key[2], ts[k].index);
-            let at = active.partition_point(|a| a.0 <= v.0);
-            active.insert(at, v);
-            k += 1;
-        }
-        for &(y2, t) in active.iter() {
-            if y2 > p.key[2] {
-                break;
+    let (mut i, mut j, mut k) = (0, mid, 0);
+    while i < mid || j < n {
+        let take_left = j >= n || (i < mid && !before(&items[j], &items[i]));
+        let it = if take_left {
+            i += 1;
+            items[i - 1]
+        } else {
+            j += 1;
+            items[j - 1]
+        };
+        if take_left {
+            if !it.is_point {
+                let at = active.partition_point(|a| a.0 <= it.key[2]);
+                active.insert(at, (it.key[2], it.index));
             }
-            out(p.index as usize, t as usize);
+        } else if it.is_point {
+            for &(y2, t) in active.iter() {
+                if y2 > it.key[2] {
+                    break;
+                }
+                out(it.index as usize, t as usize);
+            }
         }
+        buf[k] = it;
+        k += 1;
     }
+    items.copy_from_slice(&buf[..n]);
 }
 
 /// The same pairs by testing every point against every triangle (the

@@ -9,7 +9,7 @@
 //! and leaves the object configuration unchanged, so each node uses the
 //! lowest heights (the lowest pin at height index 0).
 
-use crate::dominance::dominance_pairs;
+use crate::dominance::{dominance_pairs_with, DominanceScratch};
 use crate::grasp::Grasp;
 use crate::ics::GraspIcs;
 use crate::params::GripperParams;
@@ -23,8 +23,12 @@ use std::time::Instant;
 /// How edges are found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EdgeMethod {
-    /// Per pair of orientation layers, 3D dominance (Fig. 4.12).
+    /// Per pair of orientation layers, 3D dominance (Fig. 4.12); small
+    /// layer pairs use its base case directly (see [`SMALL_PAIR`]).
     Dominance,
+    /// As `Dominance`, but every layer pair goes through divide and
+    /// conquer (for tests).
+    DivideAndConquer,
     /// Test every pair of nodes directly (the reference).
     AllPairs,
 }
@@ -53,8 +57,13 @@ pub struct GraphStats {
     pub nodes: usize,
     /// Edges.
     pub edges: usize,
-    /// Pairs of orientation layers examined.
+    /// Pairs of orientation layers examined (θ of the first inside the
+    /// orientation ranges of the second).
     pub layer_pairs: usize,
+    /// Of those, the pairs large enough (more than [`SMALL_PAIR`]
+    /// point–triangle combinations) to be solved by the divide-and-conquer
+    /// dominance method; smaller ones use its brute-force base case.
+    pub dominance_solves: usize,
     /// Seconds spent computing δ* and the orientation ranges.
     pub ics_seconds: Real,
     /// Seconds spent finding the edges.
@@ -146,9 +155,10 @@ impl CaptureGraph {
             stats: GraphStats::default(),
         };
         let t1 = Instant::now();
-        let (edges, layer_pairs) = match method {
-            EdgeMethod::Dominance => g.edges_by_dominance(&first_node, &cell_ranges),
-            EdgeMethod::AllPairs => (g.edges_all_pairs(), 0),
+        let (edges, layer_pairs, dominance_solves) = match method {
+            EdgeMethod::Dominance => g.edges_by_dominance(&first_node, &cell_ranges, SMALL_PAIR),
+            EdgeMethod::DivideAndConquer => g.edges_by_dominance(&first_node, &cell_ranges, 0),
+            EdgeMethod::AllPairs => (g.edges_all_pairs(), 0, 0),
         };
         // CSR.
         let n = g.nodes.len();
@@ -183,6 +193,7 @@ impl CaptureGraph {
             nodes: n,
             edges: edges.len(),
             layer_pairs,
+            dominance_solves,
             ics_seconds,
             edge_seconds: t1.elapsed().as_secs_f64(),
         };
@@ -340,7 +351,8 @@ impl CaptureGraph {
         &self,
         first_node: &[usize],
         cells: &[([i64; 2], [i64; 2], [i64; 2])],
-    ) -> (Vec<(u32, u32)>, usize) {
+        small_pair: usize,
+    ) -> (Vec<(u32, u32)>, usize, usize) {
         // Layers: grasps with the same (bottom face, pin faces, cells).
         type LayerKey = (usize, [usize; 3], [[i64; 2]; 3]);
         let mut layers: BTreeMap<LayerKey, Vec<usize>> = BTreeMap::new();
@@ -351,50 +363,56 @@ impl CaptureGraph {
                 .push(gi);
         }
         let layers: Vec<(usize, Vec<usize>)> = layers.into_iter().map(|(k, v)| (k.0, v)).collect();
+        // Only layer pairs (A, B) with θ_A inside the union of B's
+        // orientation ranges can have edges: find them by binary search in
+        // the layers sorted by θ, per bottom face.
+        let mut by_theta: BTreeMap<usize, Vec<(Real, usize)>> = BTreeMap::new();
+        for (i, (f, gs)) in layers.iter().enumerate() {
+            by_theta
+                .entry(*f)
+                .or_default()
+                .push((self.grasps[gs[0]].theta, i));
+        }
+        for v in by_theta.values_mut() {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
         let mut pairs = Vec::new();
-        for (ia, (fa, _)) in layers.iter().enumerate() {
-            for (ib, (fb, _)) in layers.iter().enumerate() {
-                if fa == fb {
-                    pairs.push((ia, ib));
+        for (ib, (fb, gs)) in layers.iter().enumerate() {
+            let lo = gs
+                .iter()
+                .map(|&g| self.ics[g].theta_range.0)
+                .fold(Real::INFINITY, Real::min);
+            let hi = gs
+                .iter()
+                .map(|&g| self.ics[g].theta_range.1)
+                .fold(Real::NEG_INFINITY, Real::max);
+            let sorted = &by_theta[fb];
+            let mut found: Vec<usize> = Vec::new();
+            if hi - lo >= 2.0 * std::f64::consts::PI {
+                found.extend(sorted.iter().map(|&(_, i)| i));
+            } else {
+                for shift in [-2.0 * std::f64::consts::PI, 0.0, 2.0 * std::f64::consts::PI] {
+                    let (a, b) = (lo + shift - 1e-9, hi + shift + 1e-9);
+                    let start = sorted.partition_point(|e| e.0 < a);
+                    for e in &sorted[start..] {
+                        if e.0 > b {
+                            break;
+                        }
+                        found.push(e.1);
+                    }
                 }
+                found.sort_unstable();
+                found.dedup();
             }
+            pairs.extend(found.into_iter().map(|ia| (ia, ib)));
         }
         let pitch = self.params.pitch;
-        let chunks: Vec<Vec<(u32, u32)>> = pairs
-            .par_iter()
-            .map(|&(ia, ib)| {
-                let mut out = Vec::new();
-                let la = &layers[ia].1;
-                let lb = &layers[ib].1;
-                let theta_a = self.grasps[la[0]].theta;
-                // Triangles of B at θ_A, for the grasps whose range has θ_A.
-                let mut u = [Vector2::zeros(); 3];
-                let mut tris: Vec<[Real; 3]> = Vec::new();
-                let mut tri_owner: Vec<(usize, [i64; 2])> = Vec::new();
-                for &gb in lb {
-                    let ics = &self.ics[gb];
-                    if ics.in_range(theta_a).is_none() {
-                        continue;
-                    }
-                    // All grasps of a layer share their faces, so the edge
-                    // normals u (at θ_A) are the same for all of them.
-                    let (uu, base) = triangle_base(ics, theta_a);
-                    u = uu;
-                    let (cx, cy, _) = cells[gb];
-                    for sy in cy[0]..=cy[1] {
-                        for sx in cx[0]..=cx[1] {
-                            let sh = Vector2::new(sx as Real, sy as Real) * pitch;
-                            tris.push([0, 1, 2].map(|k| base[k] + u[k].dot(&sh)));
-                            tri_owner.push((gb, [sx, sy]));
-                        }
-                    }
-                }
-                if tris.is_empty() {
-                    return out;
-                }
-                let mut pts: Vec<[Real; 3]> = Vec::new();
-                let mut pt_owner: Vec<(usize, [i64; 2])> = Vec::new();
-                for &ga in la {
+        // The configurations of each layer (all grasps, all shifts).
+        let layer_points: Vec<Vec<(Vector2, usize, [i64; 2])>> = layers
+            .iter()
+            .map(|(_, gs)| {
+                let mut v = Vec::new();
+                for &ga in gs {
                     let g = &self.grasps[ga];
                     let (cx, cy, _) = cells[ga];
                     for sy in cy[0]..=cy[1] {
@@ -403,25 +421,93 @@ impl CaptureGraph {
                                 g.object_xy[0] + sx as Real * pitch,
                                 g.object_xy[1] + sy as Real * pitch,
                             );
-                            pts.push([u[0].dot(&p), u[1].dot(&p), u[2].dot(&p)]);
-                            pt_owner.push((ga, [sx, sy]));
+                            v.push((p, ga, [sx, sy]));
                         }
                     }
                 }
-                dominance_pairs(&pts, &tris, &mut |p, t| {
-                    let (ga, ca) = pt_owner[p];
-                    let (gb, cb) = tri_owner[t];
-                    self.expand(first_node, cells, ga, ca, gb, cb, &mut out);
-                });
-                out
+                v
             })
+            .collect();
+        struct Scratch {
+            tris: Vec<[Real; 3]>,
+            owner: Vec<(usize, [i64; 2])>,
+            pts: Vec<[Real; 3]>,
+            dom: DominanceScratch,
+        }
+        let solves = std::sync::atomic::AtomicUsize::new(0);
+        let chunks: Vec<Vec<(u32, u32)>> = pairs
+            .par_iter()
+            .map_init(
+                || Scratch {
+                    tris: Vec::new(),
+                    owner: Vec::new(),
+                    pts: Vec::new(),
+                    dom: DominanceScratch::default(),
+                },
+                |sc, &(ia, ib)| {
+                    let mut out = Vec::new();
+                    let la = &layers[ia].1;
+                    let lb = &layers[ib].1;
+                    let theta_a = self.grasps[la[0]].theta;
+                    let mut u = [Vector2::zeros(); 3];
+                    sc.tris.clear();
+                    sc.owner.clear();
+                    for &gb in lb {
+                        let ics = &self.ics[gb];
+                        if ics.in_range(theta_a).is_none() {
+                            continue;
+                        }
+                        // All grasps of a layer share their faces, so the
+                        // edge normals u (at θ_A) are the same for all.
+                        let (uu, base) = triangle_base(ics, theta_a);
+                        u = uu;
+                        let (cx, cy, _) = cells[gb];
+                        for sy in cy[0]..=cy[1] {
+                            for sx in cx[0]..=cx[1] {
+                                let sh = Vector2::new(sx as Real, sy as Real) * pitch;
+                                sc.tris.push([0, 1, 2].map(|k| base[k] + u[k].dot(&sh)));
+                                sc.owner.push((gb, [sx, sy]));
+                            }
+                        }
+                    }
+                    if sc.tris.is_empty() {
+                        return out;
+                    }
+                    let pa = &layer_points[ia];
+                    sc.pts.clear();
+                    sc.pts.extend(
+                        pa.iter()
+                            .map(|(p, _, _)| [u[0].dot(p), u[1].dot(p), u[2].dot(p)]),
+                    );
+                    let mut emit = |p: usize, t: usize| {
+                        let (_, ga, ca) = pa[p];
+                        let (gb, cb) = sc.owner[t];
+                        self.expand(first_node, cells, ga, ca, gb, cb, &mut out);
+                    };
+                    if sc.pts.len() * sc.tris.len() <= small_pair {
+                        // Tiny layer pairs: the base case of the dominance
+                        // method, without its sorting.
+                        for (pi, x) in sc.pts.iter().enumerate() {
+                            for (ti, y) in sc.tris.iter().enumerate() {
+                                if y[0] <= x[0] && y[1] <= x[1] && y[2] <= x[2] {
+                                    emit(pi, ti);
+                                }
+                            }
+                        }
+                    } else {
+                        solves.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        dominance_pairs_with(&sc.pts, &sc.tris, &mut sc.dom, &mut emit);
+                    }
+                    out
+                },
+            )
             .collect();
         let total: usize = chunks.iter().map(|c| c.len()).sum();
         let mut edges = Vec::with_capacity(total);
         for c in chunks {
             edges.extend(c);
         }
-        (edges, pairs.len())
+        (edges, pairs.len(), solves.into_inner())
     }
 
     /// The edge between the nodes of two shifted grasps.
@@ -452,6 +538,12 @@ impl CaptureGraph {
         }
     }
 }
+
+/// Layer pairs with at most this many point–triangle combinations are
+/// checked directly (the base case of the dominance method). Measured
+/// crossover (`ics bench manipulate`): divide and conquer overtakes direct
+/// testing at about 150 points against 150 triangles.
+pub const SMALL_PAIR: usize = 16_384;
 
 /// The inward unit normals `u_k` of `T(δ*, θ)` and the offsets `y_k` with
 /// `T = {p : u_k · p ≥ y_k}` for the grasp's own placement (pin 1 at the

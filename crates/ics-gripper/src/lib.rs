@@ -40,11 +40,11 @@ mod prune;
 mod sinusoid;
 mod verify;
 
-pub use dominance::{all_pairs, dominance_pairs};
+pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
 pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
 pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
-pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node};
+pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use params::{GripperParams, Pruning};

@@ -92,11 +92,15 @@ fn dominance_graph_equals_all_pairs_graph() {
     let (part, p, g) = small_case();
     let grasps = g.grasps.clone();
     let h = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::AllPairs);
+    let d = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::DivideAndConquer);
     assert_eq!(g.nodes, h.nodes);
     let a: Vec<_> = g.edges().collect();
     let b: Vec<_> = h.edges().collect();
+    let c: Vec<_> = d.edges().collect();
     assert!(!a.is_empty());
+    assert!(d.stats.dominance_solves > 100, "{:?}", d.stats);
     assert_eq!(a, b);
+    assert_eq!(c, b);
 }
 
 #[test]

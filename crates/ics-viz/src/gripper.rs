@@ -182,3 +182,217 @@ pub fn grasp_view3d(part: &ConvexPolyhedron, g: &Grasp, p: &GripperParams, title
     }
     view.render(360.0, title)
 }
+
+/// The maximum ICS region of a grasp as slices `T(δ*, θ)` over its
+/// orientation range, stacked along θ (Fig. 4.13): x and y in the plane,
+/// θ vertical (scaled for display). The immobilizing configuration is the
+/// red dot.
+pub fn ics_slices(ics: &ics_gripper::GraspIcs, title: &str) -> String {
+    use ics_core::math::{Point3, Vector3};
+    let (a, b) = ics.theta_range;
+    let n = 15;
+    let tri0 = ics.vertices(ics.delta_star, ics.theta0);
+    let size = (tri0[0] - tri0[1])
+        .norm()
+        .max((tri0[1] - tri0[2]).norm())
+        .max((tri0[0] - tri0[2]).norm())
+        .max(1e-6);
+    let zscale = 2.0 * size / (b - a).max(1e-6);
+    let mut view = crate::SolidView::new(Vector3::new(-0.8, -1.0, -0.55), Vector3::z());
+    for k in 0..=n {
+        let th = a + (b - a) * k as Real / n as Real;
+        let v = ics.vertices(ics.delta_star, th);
+        let z = (th - ics.theta0) * zscale;
+        let f = k as Real / n as Real;
+        let col = format!(
+            "#{:02x}{:02x}{:02x}",
+            (40.0 + 200.0 * f) as u8,
+            (110.0 + 60.0 * (1.0 - f)) as u8,
+            (220.0 - 150.0 * f) as u8
+        );
+        view.add_polygon(
+            v.iter().map(|p| Point3::new(p.x, p.y, z)).collect(),
+            Style::filled(&col, "#333", 0.6).with_opacity(0.75),
+        );
+    }
+    let (x0, y0) = {
+        let v = ics.vertices(ics.delta0, ics.theta0);
+        (v[0].x, v[0].y)
+    };
+    view.add_sphere(Point3::new(x0, y0, 0.0), size * 0.04, "#c00");
+    view.add_label(
+        Point3::new(x0, y0, (b - ics.theta0) * zscale),
+        &format!("θ'' = {b:.3}"),
+    );
+    view.add_label(
+        Point3::new(x0, y0, (a - ics.theta0) * zscale),
+        &format!("θ' = {a:.3}"),
+    );
+    view.render(380.0, title)
+}
+
+/// The contact sinusoid and the critical sinusoids of a grasp (Fig. 4.10):
+/// δ* is the lowest critical configuration with `E ≥ 0`, either the minimum
+/// of a critical sinusoid (a) or its intersection with the contact
+/// sinusoid (b).
+pub fn ics_sinusoids(ics: &ics_gripper::GraspIcs, title: &str) -> String {
+    let s = &ics.sinusoid;
+    let t0 = s.theta0();
+    let lo = s.delta0();
+    let hi = ics.delta_star + 2.0 * (ics.delta_star - lo).max(0.05 * s.amplitude);
+    let mut extra = Vec::new();
+    for c in &ics.critical {
+        let mut pts = Vec::new();
+        let mut any = false;
+        for k in 0..=300 {
+            let th = t0 - PI + 2.0 * PI * k as Real / 300.0;
+            match c.delta_at(th) {
+                Some(d) if d >= lo - 0.2 * (hi - lo) && d <= hi => {
+                    pts.push((th, d));
+                    any = true;
+                }
+                _ => pts.push((th, Real::NAN)),
+            }
+        }
+        if any {
+            extra.push((
+                if extra.is_empty() {
+                    "critical sinusoids (4.9)".to_string()
+                } else {
+                    String::new()
+                },
+                pts,
+            ));
+        }
+    }
+    let mut plot = Plot::new(title, "θ (rad)", "jaw separation δ");
+    let contact: Vec<(Real, Real)> = (0..=300)
+        .map(|k| {
+            let th = t0 - PI + 2.0 * PI * k as Real / 300.0;
+            (th, s.delta_at(th))
+        })
+        .collect();
+    plot.add(Series::line(
+        "contact sinusoid (4.4)",
+        contact,
+        PALETTE[0],
+        2.5,
+    ));
+    for (label, pts) in extra {
+        plot.add(Series::line(&label, pts, PALETTE[1], 1.0).dashed());
+    }
+    plot.add(Series::markers(
+        "immobilizing (θ₀, δ₀)",
+        vec![(t0, lo)],
+        "#c00",
+    ));
+    if let Some(e) = ics.event {
+        plot.add(Series::markers(
+            &format!("critical ({:?})", e.kind),
+            vec![(e.theta, ics.delta_star)],
+            "#000",
+        ));
+    }
+    plot.hlines.push((ics.delta_star, "δ*".into()));
+    plot.vlines.push((ics.theta_range.0, "θ'".into()));
+    plot.vlines.push((ics.theta_range.1, "θ''".into()));
+    plot.yrange = Some((lo - 0.1 * (hi - lo), hi));
+    plot.xrange = Some((t0 - PI, t0 + PI));
+    plot.render(560.0, 340.0)
+}
+
+/// A strip of a manipulation plan: one panel per step with the pins set
+/// for that step and the part's outline after it (the previous outline
+/// dashed).
+pub fn plan_strip(
+    part: &ConvexPolyhedron,
+    graph: &ics_gripper::CaptureGraph,
+    path: &[usize],
+    title: &str,
+) -> String {
+    let p = &graph.params;
+    let cols = 6usize.min(path.len().max(1));
+    let rows = path.len().div_ceil(cols);
+    let cell = 150.0;
+    let k = p.grid as Real;
+    let world = (k + 2.0) * p.pitch;
+    let s = cell / world;
+    let (w, h) = (cols as Real * cell, rows as Real * cell + 24.0);
+    let mut out = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" viewBox=\"0 0 {w:.1} {h:.1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"6\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">{}</text>\n",
+        crate::escape(title)
+    );
+    let outline = |n: usize| -> Vec<Point2> {
+        let nd = graph.nodes[n];
+        let g = &graph.grasps[nd.grasp as usize];
+        let t = g.translation
+            + ics_core::math::Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * p.pitch;
+        let placed = part.transformed(&g.rotation, &t);
+        let pts: Vec<Point2> = placed
+            .vertices()
+            .iter()
+            .map(|v| Point2::new(v.x, v.y))
+            .collect();
+        convex_hull2(&pts, 1e-12)
+    };
+    for (i, &n) in path.iter().enumerate() {
+        let ox = (i % cols) as Real * cell;
+        let oy = 24.0 + (i / cols) as Real * cell;
+        let tx = |q: Point2| {
+            (
+                ox + (q.x + 1.5 * p.pitch) * s,
+                oy + cell - (q.y + 1.5 * p.pitch) * s,
+            )
+        };
+        out.push_str(&format!(
+            "<clipPath id=\"panel{i}\"><rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\"/></clipPath><g clip-path=\"url(#panel{i})\">\n",
+            ox + 2.0,
+            oy + 2.0,
+            cell - 4.0,
+            cell - 4.0
+        ));
+        out.push_str(&format!("<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"#f6f6f6\" stroke=\"#ccc\"/>\n", ox + 2.0, oy + 2.0, cell - 4.0, cell - 4.0));
+        for a in 0..p.grid {
+            for b in 0..p.grid {
+                let (x, y) = tx(Point2::new(a as Real * p.pitch, b as Real * p.pitch));
+                out.push_str(&format!(
+                    "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"1.5\" fill=\"#bbb\"/>\n"
+                ));
+            }
+        }
+        let poly = |pts: &[Point2], style: &str| -> String {
+            let d: Vec<String> = pts
+                .iter()
+                .map(|q| {
+                    let (x, y) = tx(*q);
+                    format!("{x:.1},{y:.1}")
+                })
+                .collect();
+            format!("<polygon points=\"{}\" {style}/>\n", d.join(" "))
+        };
+        if i > 0 {
+            out.push_str(&poly(
+                &outline(path[i - 1]),
+                "fill=\"none\" stroke=\"#888\" stroke-dasharray=\"3 2\"",
+            ));
+        }
+        out.push_str(&poly(
+            &outline(n),
+            "fill=\"#cfe3f5\" fill-opacity=\"0.8\" stroke=\"#1d4f7a\" stroke-width=\"1.2\"",
+        ));
+        for pin in graph.pins(n) {
+            let (x, y) = tx(Point2::new(
+                pin[0] as Real * p.pitch,
+                pin[1] as Real * p.pitch,
+            ));
+            out.push_str(&format!(
+                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"{}\"/>\n",
+                (p.pin_radius * s).max(2.5),
+                PALETTE[1]
+            ));
+        }
+        out.push_str(&format!("<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"11\">step {i}</text>\n</g>\n", ox + 6.0, oy + 14.0));
+    }
+    out.push_str("</svg>\n");
+    out
+}

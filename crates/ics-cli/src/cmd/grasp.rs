@@ -85,6 +85,9 @@ pub struct GraspArgs {
     /// Write a top-view SVG and a contact-sinusoid plot per grasp into DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
+    /// Add the maximum ICS opening δ* and its orientation range to each grasp (§4.4)
+    #[arg(long)]
+    pub with_ics: bool,
     /// No progress bar
     #[arg(long)]
     pub quiet: bool,
@@ -148,6 +151,9 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     let (name, part) = ics_io::load_polyhedron(&a.part)?;
     let pruning: Pruning = a.pruning.into();
     let (set, secs) = plan(&part, &params, pruning, a.quiet || a.json)?;
+    let ics = a
+        .with_ics
+        .then(|| crate::cmd::manipulate::ics_of_grasps(&part, &set.grasps, &params));
     if let Some(dir) = &a.svg {
         std::fs::create_dir_all(dir)
             .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
@@ -161,7 +167,9 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
                 ics_viz::gripper::grasp_top_view(&part, g, &params, &title),
             )?;
             let sin = ics_gripper::grasp_sinusoid(&part, g, &params);
-            let ds = None;
+            let ds = ics
+                .as_ref()
+                .and_then(|v| v[i].as_ref().map(|r| r.delta_star));
             std::fs::write(
                 dir.join(format!("sinusoid-{i:04}.svg")),
                 ics_viz::gripper::sinusoid_plot(
@@ -175,7 +183,27 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     }
     let c = set.counts;
     if a.json {
-        let grasps: Vec<Value> = set.grasps.iter().map(grasp_json).collect();
+        let grasps: Vec<Value> = set
+            .grasps
+            .iter()
+            .enumerate()
+            .map(|(i, g)| {
+                let mut v = grasp_json(g);
+                if let Some(ics) = &ics {
+                    match &ics[i] {
+                        Some(r) => {
+                            v["delta_star"] = num(r.delta_star);
+                            v["theta_range"] = json!([num(r.theta_range.0), num(r.theta_range.1)]);
+                        }
+                        None => {
+                            v["delta_star"] = Value::Null;
+                            v["theta_range"] = Value::Null;
+                        }
+                    }
+                }
+                v
+            })
+            .collect();
         crate::json::print(&json!({
             "part": part_json(&name, &part),
             "gripper": gripper_json(&params),

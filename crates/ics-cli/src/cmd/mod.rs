@@ -3,5 +3,6 @@
 pub mod bench;
 pub mod demo;
 pub mod grasp;
+pub mod manipulate;
 pub mod mobility;
 pub mod part;

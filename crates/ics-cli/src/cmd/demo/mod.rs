@@ -3,6 +3,7 @@
 
 mod core;
 mod gripper;
+mod manipulate;
 mod mobility;
 mod parts;
 
@@ -25,11 +26,12 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 4] = [
+    let sections: [(&str, SectionFn); 5] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
         ("gripper grasps", gripper::section),
+        ("in-hand manipulation", manipulate::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();
