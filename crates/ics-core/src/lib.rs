@@ -29,6 +29,7 @@ pub mod lattice;
 pub mod lp;
 pub mod math;
 pub mod mobility;
+pub mod pruning;
 pub mod rng;
 pub mod roots;
 pub mod shapes;
@@ -36,4 +37,5 @@ pub mod tolerances;
 
 pub use error::GeometryError;
 pub use math::{Real, Twist2, Twist3, Wrench2, Wrench3};
+pub use pruning::Pruning;
 pub use tolerances::Tolerances;

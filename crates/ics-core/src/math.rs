@@ -17,6 +17,8 @@ pub type Point3 = na::Point3<Real>;
 pub type Vector2 = na::Vector2<Real>;
 /// A spatial vector.
 pub type Vector3 = na::Vector3<Real>;
+/// A 4-vector (quaternion coordinates `(w, x, y, z)`).
+pub type Vector4 = na::Vector4<Real>;
 /// A 6-vector (wrench or twist coordinates).
 pub type Vector6 = na::Vector6<Real>;
 /// A 2×2 matrix.

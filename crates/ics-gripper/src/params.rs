@@ -73,28 +73,4 @@ impl GripperParams {
     }
 }
 
-/// How candidate pin positions are generated (the columns of Table 4.1).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Pruning {
-    /// N: every pin position on the grid.
-    None,
-    /// S: positions inside the circular shells bounded by the min and max
-    /// distances between the projected faces.
-    Shells,
-    /// P+S: shells between the projected *sub-faces* that can take part in
-    /// an equilibrium (LP feasibility and polytope projection, §4.3.2.1).
-    Full,
-}
-
-impl Pruning {
-    /// All modes, N first.
-    pub const ALL: [Pruning; 3] = [Pruning::None, Pruning::Shells, Pruning::Full];
-    /// The CLI name: `none`, `shells` or `full`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Pruning::None => "none",
-            Pruning::Shells => "shells",
-            Pruning::Full => "full",
-        }
-    }
-}
+pub use ics_core::Pruning;

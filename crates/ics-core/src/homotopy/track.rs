@@ -26,8 +26,14 @@ pub struct HomotopyOptions {
     pub real_tol: f64,
     /// A polished endpoint is a solution only if its scaled residual is
     /// below this; otherwise the path is counted at infinity (when
-    /// `|z_0| / |z| < 1e-3`) or failed.
+    /// `|z_0| / |z| < endgame_z0`) or failed.
     pub accept_residual: f64,
+    /// A path that stalls after this `t` ...
+    pub endgame_t: f64,
+    /// ... with `|z_0| / |z|` below this is counted at infinity (singular
+    /// solutions at infinity make the step size collapse just before
+    /// `t = 1`).
+    pub endgame_z0: f64,
 }
 
 impl Default for HomotopyOptions {
@@ -42,6 +48,8 @@ impl Default for HomotopyOptions {
             polish_iterations: 12,
             real_tol: 1e-8,
             accept_residual: 1e-8,
+            endgame_t: 0.99,
+            endgame_z0: 0.05,
         }
     }
 }
@@ -88,6 +96,9 @@ pub struct HomotopyResult {
     pub duplicates: usize,
     /// Total accepted steps over all paths.
     pub steps: usize,
+    /// For each failed path: its index, the `t` it reached and its final
+    /// `|z_0| / |z|`.
+    pub failures: Vec<(usize, f64, f64)>,
 }
 
 impl HomotopyResult {
@@ -102,6 +113,9 @@ type HomTerms = Vec<(C, Vec<u32>)>;
 
 struct Hom {
     n: usize,
+    /// When every equation is quadratic: its homogenized quadratic form
+    /// `f^h(z) = zᵀ Q z` (row-major `(n+1)²`), evaluated densely.
+    quad: Option<Vec<Vec<C>>>,
     // For each equation: degree, and terms (coeff, exps over z0..zn).
     eqs: Vec<(u32, HomTerms)>,
     gamma: C,
@@ -122,7 +136,18 @@ impl Hom {
             // f^h and its gradient.
             let mut fv = C::new(0.0, 0.0);
             let mut grad = [C::new(0.0, 0.0); 32];
-            for (c, e) in terms {
+            if let Some(q) = &self.quad {
+                let q = &q[i];
+                for a in 0..m {
+                    let mut row = C::new(0.0, 0.0);
+                    for b in 0..m {
+                        row += q[a * m + b] * z[b];
+                    }
+                    fv += z[a] * row;
+                    grad[a] = row * 2.0;
+                }
+            }
+            for (c, e) in terms.iter().filter(|_| self.quad.is_none()) {
                 let mut v = *c;
                 for (k, &ek) in e.iter().enumerate() {
                     if ek > 0 {
@@ -290,8 +315,31 @@ pub fn solve_total_degree(sys: &PolySystem, opts: &HomotopyOptions) -> HomotopyR
         })
         .collect();
     let degrees: Vec<u32> = eqs.iter().map(|e| e.0).collect();
+    let quad = degrees.iter().all(|&d| d == 2).then(|| {
+        eqs.iter()
+            .map(|(_, terms)| {
+                let mut q = vec![C::new(0.0, 0.0); m * m];
+                for (c, e) in terms {
+                    let idx: Vec<usize> = e
+                        .iter()
+                        .enumerate()
+                        .flat_map(|(k, &ek)| std::iter::repeat_n(k, ek as usize))
+                        .collect();
+                    let (a, b) = (idx[0], idx[1]);
+                    if a == b {
+                        q[a * m + a] += *c;
+                    } else {
+                        q[a * m + b] += *c * 0.5;
+                        q[b * m + a] += *c * 0.5;
+                    }
+                }
+                q
+            })
+            .collect()
+    });
     let hom = Hom {
         n,
+        quad,
         eqs,
         gamma,
         chart,
@@ -305,6 +353,7 @@ pub fn solve_total_degree(sys: &PolySystem, opts: &HomotopyOptions) -> HomotopyR
         failed: 0,
         duplicates: 0,
         steps: 0,
+        failures: Vec::new(),
     };
     let mut z = vec![C::new(0.0, 0.0); m];
     let mut zs = vec![C::new(0.0, 0.0); m];
@@ -389,8 +438,15 @@ pub fn solve_total_degree(sys: &PolySystem, opts: &HomotopyOptions) -> HomotopyR
             result.at_infinity += 1;
             continue;
         }
-        if failed && t < 1.0 - 1e-6 {
-            result.failed += 1;
+        if failed {
+            // A path that stalls just before t = 1 with z₀ shrinking is
+            // heading for a singular solution at infinity (z₀ ~ (1 − t)^{1/m}).
+            if t >= opts.endgame_t && z[0].norm() / zn < opts.endgame_z0 {
+                result.at_infinity += 1;
+            } else {
+                result.failed += 1;
+                result.failures.push((path, t, z[0].norm() / zn));
+            }
             continue;
         }
         // Finite endpoint: polish on the affine system.
@@ -401,10 +457,11 @@ pub fn solve_total_degree(sys: &PolySystem, opts: &HomotopyOptions) -> HomotopyR
             || residual.is_nan()
             || residual > opts.accept_residual
         {
-            if z[0].norm() / zn < 1e-3 {
+            if z[0].norm() / zn < opts.endgame_z0 {
                 result.at_infinity += 1;
             } else {
                 result.failed += 1;
+                result.failures.push((path, t, z[0].norm() / zn));
             }
             continue;
         }

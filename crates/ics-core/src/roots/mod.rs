@@ -1,8 +1,10 @@
 //! Univariate polynomial roots and the trigonometric equations of chapters
 //! 4 and 5.
 
+mod bracket;
 mod poly;
 mod trig;
 
+pub use bracket::real_roots_bracketed;
 pub use poly::{eval_poly, poly_roots, real_roots};
 pub use trig::{solve_cos_sin, TrigQuadratic};
