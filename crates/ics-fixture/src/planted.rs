@@ -13,7 +13,11 @@ pub fn planted_problem(seed: u64) -> (PoseProblem, Matrix3, Vector3, Real) {
         let n1 = rng.unit3();
         let n2 = rng.unit3();
         let n3 = rng.unit3();
-        let (a, b, c) = (rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0));
+        let (a, b, c) = (
+            rng.uniform(0.2, 1.0),
+            rng.uniform(0.2, 1.0),
+            rng.uniform(0.2, 1.0),
+        );
         let s = n1 * a + n2 * b + n3 * c;
         let l4 = s.norm();
         if l4 < 0.2 || n1.cross(&n2).dot(&n3).abs() < 0.1 {
@@ -21,7 +25,13 @@ pub fn planted_problem(seed: u64) -> (PoseProblem, Matrix3, Vector3, Real) {
         }
         let n4 = -s / l4;
         let lam = [a, b, c, l4];
-        let pt = |rng: &mut SplitMix64| Vector3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+        let pt = |rng: &mut SplitMix64| {
+            Vector3::new(
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+            )
+        };
         let p1 = pt(&mut rng);
         let p2 = pt(&mut rng);
         let mut p3 = pt(&mut rng);
@@ -39,8 +49,13 @@ pub fn planted_problem(seed: u64) -> (PoseProblem, Matrix3, Vector3, Real) {
         let total: Real = lam.iter().sum();
         let lambda = lam.map(|l| l / total);
         let offsets = [0, 1, 2, 3].map(|i| ns[i].dot(&ps[i]));
-        let rot = nalgebra::Rotation3::from_scaled_axis(rng.unit3() * rng.uniform(0.0, 3.1)).into_inner();
-        let t = Vector3::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+        let rot =
+            nalgebra::Rotation3::from_scaled_axis(rng.unit3() * rng.uniform(0.0, 3.1)).into_inner();
+        let t = Vector3::new(
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-2.0, 2.0),
+        );
         let delta = rng.uniform(0.5, 3.0);
         let two = rng.next_f64() < 0.5;
         let plate2 = [false, false, two, true];

@@ -24,7 +24,7 @@
 //! solution.
 
 use ics_core::math::{Matrix3, Matrix4, Point3, Real, Vector3, Vector4};
-use ics_core::roots::real_roots_bracketed;
+use ics_core::roots::real_roots_small;
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
@@ -130,7 +130,7 @@ pub fn quaternion_rotation(q: &Vector4) -> Matrix3 {
 
 /// Characteristic polynomial of a 4×4 matrix (Faddeev–LeVerrier),
 /// coefficients in increasing degree, monic.
-fn charpoly4(c: &Matrix4) -> [Real; 5] {
+pub fn charpoly4(c: &Matrix4) -> [Real; 5] {
     let id = Matrix4::identity();
     let m1 = *c;
     let a3 = -m1.trace();
@@ -143,29 +143,59 @@ fn charpoly4(c: &Matrix4) -> [Real; 5] {
     [a0, a1, a2, a3, 1.0]
 }
 
+/// The adjugate of a 4×4 matrix (`A · adj(A) = det(A) I`), from its 2×2
+/// minors.
+pub fn adjugate4(m: &Matrix4) -> Matrix4 {
+    let a = |i: usize, j: usize| m[(i, j)];
+    let s0 = a(0, 0) * a(1, 1) - a(1, 0) * a(0, 1);
+    let s1 = a(0, 0) * a(1, 2) - a(1, 0) * a(0, 2);
+    let s2 = a(0, 0) * a(1, 3) - a(1, 0) * a(0, 3);
+    let s3 = a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2);
+    let s4 = a(0, 1) * a(1, 3) - a(1, 1) * a(0, 3);
+    let s5 = a(0, 2) * a(1, 3) - a(1, 2) * a(0, 3);
+    let c5 = a(2, 2) * a(3, 3) - a(3, 2) * a(2, 3);
+    let c4 = a(2, 1) * a(3, 3) - a(3, 1) * a(2, 3);
+    let c3 = a(2, 1) * a(3, 2) - a(3, 1) * a(2, 2);
+    let c2 = a(2, 0) * a(3, 3) - a(3, 0) * a(2, 3);
+    let c1 = a(2, 0) * a(3, 2) - a(3, 0) * a(2, 2);
+    let c0 = a(2, 0) * a(3, 1) - a(3, 0) * a(2, 1);
+    Matrix4::new(
+        a(1, 1) * c5 - a(1, 2) * c4 + a(1, 3) * c3,
+        -a(0, 1) * c5 + a(0, 2) * c4 - a(0, 3) * c3,
+        a(3, 1) * s5 - a(3, 2) * s4 + a(3, 3) * s3,
+        -a(2, 1) * s5 + a(2, 2) * s4 - a(2, 3) * s3,
+        -a(1, 0) * c5 + a(1, 2) * c2 - a(1, 3) * c1,
+        a(0, 0) * c5 - a(0, 2) * c2 + a(0, 3) * c1,
+        -a(3, 0) * s5 + a(3, 2) * s2 - a(3, 3) * s1,
+        a(2, 0) * s5 - a(2, 2) * s2 + a(2, 3) * s1,
+        a(1, 0) * c4 - a(1, 1) * c2 + a(1, 3) * c0,
+        -a(0, 0) * c4 + a(0, 1) * c2 - a(0, 3) * c0,
+        a(3, 0) * s4 - a(3, 1) * s2 + a(3, 3) * s0,
+        -a(2, 0) * s4 + a(2, 1) * s2 - a(2, 3) * s0,
+        -a(1, 0) * c3 + a(1, 1) * c1 - a(1, 2) * c0,
+        a(0, 0) * c3 - a(0, 1) * c1 + a(0, 2) * c0,
+        -a(3, 0) * s3 + a(3, 1) * s1 - a(3, 2) * s0,
+        a(2, 0) * s3 - a(2, 1) * s1 + a(2, 2) * s0,
+    )
+}
+
 /// A null vector of a singular symmetric 4×4 matrix: the largest column of
-/// its adjugate, or (when the null space is larger) the eigenvector of the
-/// smallest eigenvalue.
-fn null_vector(a: &Matrix4) -> Vector4 {
-    let mut best = Vector4::zeros();
+/// its adjugate (`adj A = k v vᵀ` when `A` has rank 3), or, when the null
+/// space is larger, the eigenvector of the eigenvalue of smallest modulus.
+pub fn null_vector(a: &Matrix4) -> Vector4 {
+    let adj = adjugate4(a);
+    let mut best = 0;
     let mut best_n: Real = 0.0;
     for col in 0..4 {
-        // Column `col` of adj(a): cofactors C_{col, r} for r = 0..3.
-        let mut v = Vector4::zeros();
-        for row in 0..4 {
-            let minor = a.remove_row(col).remove_column(row);
-            let sign = if (row + col) % 2 == 0 { 1.0 } else { -1.0 };
-            v[row] = sign * minor.determinant();
-        }
-        let n = v.norm_squared();
+        let n = adj.column(col).norm_squared();
         if n > best_n {
             best_n = n;
-            best = v;
+            best = col;
         }
     }
     let scale = a.amax().max(1e-300).powi(3);
     if best_n.sqrt() > 1e-10 * scale {
-        return best / best_n.sqrt();
+        return adj.column(best).into_owned() / best_n.sqrt();
     }
     let e = nalgebra::SymmetricEigen::new(*a);
     let (i, _) = e
@@ -179,7 +209,7 @@ fn null_vector(a: &Matrix4) -> Vector4 {
 
 /// Solve the translation from the contact equations (least squares over
 /// the four, which are consistent at a solution).
-fn translation(p: &PoseProblem, r: &Matrix3, delta: Real) -> Option<Vector3> {
+pub fn translation(p: &PoseProblem, r: &Matrix3, delta: Real) -> Option<Vector3> {
     let mut ata = Matrix3::zeros();
     let mut atb = Vector3::zeros();
     for i in 0..4 {
@@ -192,13 +222,25 @@ fn translation(p: &PoseProblem, r: &Matrix3, delta: Real) -> Option<Vector3> {
 }
 
 /// Newton's method on the seven equations in (rotation increment ω,
-/// translation t, δ); at most `iters` steps, stopping when the residual no
-/// longer decreases.
-fn polish(p: &PoseProblem, r: &mut Matrix3, t: &mut Vector3, delta: &mut Real, iters: usize) -> Real {
-    let res = |r: &Matrix3, t: &Vector3, d: Real| p.residuals(r, t, d).iter().fold(0.0, |m: Real, v| m.max(v.abs()));
+/// translation t, δ); at most `iters` damped steps, stopping when the
+/// residual is at most `good_enough` or no longer decreases. Returns the
+/// final residual (largest absolute value of the seven equations).
+pub fn polish(
+    p: &PoseProblem,
+    r: &mut Matrix3,
+    t: &mut Vector3,
+    delta: &mut Real,
+    iters: usize,
+    good_enough: Real,
+) -> Real {
+    let res = |r: &Matrix3, t: &Vector3, d: Real| {
+        p.residuals(r, t, d)
+            .iter()
+            .fold(0.0, |m: Real, v| m.max(v.abs()))
+    };
     let mut cur = res(r, t, *delta);
     for _ in 0..iters {
-        if cur == 0.0 {
+        if cur <= good_enough {
             break;
         }
         let f = p.residuals(r, t, *delta);
@@ -230,18 +272,30 @@ fn polish(p: &PoseProblem, r: &mut Matrix3, t: &mut Vector3, delta: &mut Real, i
             j[(4 + a, 6)] = dtau_dd[a];
         }
         let rhs = -SVector::<Real, 7>::from_column_slice(&f);
-        let Some(step) = j.lu().solve(&rhs) else { break };
-        let w = Vector3::new(step[0], step[1], step[2]);
-        let nr = nalgebra::Rotation3::from_scaled_axis(w).into_inner() * *r;
-        let nt = *t + Vector3::new(step[3], step[4], step[5]);
-        let nd = *delta + step[6];
-        let next = res(&nr, &nt, nd);
-        if next.is_finite() && next < cur {
-            *r = nr;
-            *t = nt;
-            *delta = nd;
-            cur = next;
-        } else {
+        let Some(step) = j.lu().solve(&rhs) else {
+            break;
+        };
+        // Damped step: halve until the residual decreases.
+        let mut scale = 1.0;
+        let mut accepted = false;
+        for _ in 0..12 {
+            let st = step * scale;
+            let w = Vector3::new(st[0], st[1], st[2]);
+            let nr = nalgebra::Rotation3::from_scaled_axis(w).into_inner() * *r;
+            let nt = *t + Vector3::new(st[3], st[4], st[5]);
+            let nd = *delta + st[6];
+            let next = res(&nr, &nt, nd);
+            if next.is_finite() && next < cur {
+                *r = nr;
+                *t = nt;
+                *delta = nd;
+                cur = next;
+                accepted = true;
+                break;
+            }
+            scale *= 0.5;
+        }
+        if !accepted {
             break;
         }
     }
@@ -293,19 +347,26 @@ pub fn solve_pose(p: &PoseProblem) -> Vec<PoseSolution> {
     let n1 = horn_matrix(&(Vector3::z() * m.transpose()));
     let c = -(n1 * n0) / m2;
     let cp = charpoly4(&c);
-    let scale = 1.0 + p.base.iter().fold(0.0, |s: Real, b| s.max(b.coords.amax())) + p.offsets.iter().fold(0.0, |s: Real, o| s.max(o.abs()));
+    let scale = 1.0
+        + p.base.iter().fold(0.0, |s: Real, b| s.max(b.coords.amax()))
+        + p.offsets.iter().fold(0.0, |s: Real, o| s.max(o.abs()));
     let mut out: Vec<PoseSolution> = Vec::with_capacity(4);
-    for delta in real_roots_bracketed(&cp, 1e-10) {
+    for &delta in real_roots_small(&cp, 1e-10).as_slice() {
         let a = n0 + n1 * delta;
         let q = null_vector(&a);
         let mut r = quaternion_rotation(&q);
-        let Some(mut t) = translation(p, &r, delta) else { continue };
+        let Some(mut t) = translation(p, &r, delta) else {
+            continue;
+        };
         let mut d = delta;
-        let residual = polish(p, &mut r, &mut t, &mut d, 4);
+        let residual = polish(p, &mut r, &mut t, &mut d, 8, 1e-14 * scale);
         if residual > 1e-6 * scale {
             continue;
         }
-        if out.iter().any(|s| (s.delta - d).abs() < 1e-9 * scale && (s.rotation - r).amax() < 1e-7) {
+        if out
+            .iter()
+            .any(|s| (s.delta - d).abs() < 1e-9 * scale && (s.rotation - r).amax() < 1e-7)
+        {
             continue;
         }
         out.push(PoseSolution {
@@ -329,12 +390,28 @@ mod tests {
         let mut rng = SplitMix64::new(3);
         for _ in 0..100 {
             let s = Matrix3::from_fn(|_, _| rng.normal());
-            let q = Vector4::new(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalize();
+            let q =
+                Vector4::new(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalize();
             let r = quaternion_rotation(&q);
             assert!((r.determinant() - 1.0).abs() < 1e-12);
             let lhs = (q.transpose() * horn_matrix(&s) * q)[(0, 0)];
             let rhs = (r * s.transpose()).trace();
             assert!((lhs - rhs).abs() < 1e-12, "{lhs} {rhs}");
+        }
+    }
+
+    #[test]
+    fn adjugate_matches_inverse_times_determinant() {
+        let mut rng = SplitMix64::new(5);
+        for _ in 0..200 {
+            let m = Matrix4::from_fn(|_, _| rng.normal());
+            let adj = adjugate4(&m);
+            let want = m.try_inverse().unwrap() * m.determinant();
+            assert!((adj - want).amax() < 1e-9 * (1.0 + want.amax()));
+            assert!(
+                (m * adj - Matrix4::identity() * m.determinant()).amax()
+                    < 1e-9 * (1.0 + want.amax())
+            );
         }
     }
 

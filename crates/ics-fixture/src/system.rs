@@ -187,14 +187,21 @@ pub fn proper_fit(p: &[Point3; 4], q: &[Point3; 4]) -> Option<(Matrix3, Vector3)
     let d = (v * u.transpose()).determinant().signum();
     let r = v * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, d)) * u.transpose();
     let t = qc - r * pc;
-    let scale = 1.0 + q.iter().fold(0.0, |m: Real, v| m.max((v.coords - qc).norm()));
-    let err = (0..4).map(|i| (r * p[i].coords + t - q[i].coords).norm()).fold(0.0, Real::max);
+    let scale = 1.0
+        + q.iter()
+            .fold(0.0, |m: Real, v| m.max((v.coords - qc).norm()));
+    let err = (0..4)
+        .map(|i| (r * p[i].coords + t - q[i].coords).norm())
+        .fold(0.0, Real::max);
     (err <= 1e-6 * scale).then_some((r, t))
 }
 
 /// Solve a pose problem with the homotopy solver on the thesis's system;
 /// returns the real solutions (proper and mirror) and the raw result.
-pub fn solve_by_homotopy(p: &PoseProblem, opts: &HomotopyOptions) -> (Vec<ThesisSolution>, ics_core::homotopy::HomotopyResult) {
+pub fn solve_by_homotopy(
+    p: &PoseProblem,
+    opts: &HomotopyOptions,
+) -> (Vec<ThesisSolution>, ics_core::homotopy::HomotopyResult) {
     let sys = ThesisSystem::new(p);
     let res = solve_total_degree(&sys.system, opts);
     let sols = res.real_solutions().map(|s| sys.decode(p, &s.x)).collect();
@@ -214,6 +221,9 @@ pub struct ReferenceSolutions {
     pub mirror_real: usize,
     /// Runs used.
     pub runs: usize,
+    /// Paths of the last run that ended neither at a finite regular
+    /// solution nor at infinity (singular endpoints, typically).
+    pub failed: usize,
 }
 
 /// Reference solutions by homotopy with tight tolerances.
@@ -221,6 +231,7 @@ pub fn reference_solutions(p: &PoseProblem, runs: usize) -> ReferenceSolutions {
     let sys = ThesisSystem::new(p);
     let mut finite: Vec<Vec<C>> = Vec::new();
     let mut used = 0;
+    let mut failed = 0;
     for k in 0..runs.max(1) {
         used = k + 1;
         let opts = HomotopyOptions {
@@ -228,12 +239,16 @@ pub fn reference_solutions(p: &PoseProblem, runs: usize) -> ReferenceSolutions {
             ..HomotopyOptions::tight()
         };
         let res = solve_total_degree(&sys.system, &opts);
+        failed = res.failed;
         for s in res.solutions {
             let scale = 1.0 + s.x.iter().map(|c| c.norm()).fold(0.0, Real::max);
-            if !finite
-                .iter()
-                .any(|f| f.iter().zip(&s.x).map(|(a, b)| (a - b).norm()).fold(0.0, Real::max) < 1e-7 * scale)
-            {
+            if !finite.iter().any(|f| {
+                f.iter()
+                    .zip(&s.x)
+                    .map(|(a, b)| (a - b).norm())
+                    .fold(0.0, Real::max)
+                    < 1e-7 * scale
+            }) {
                 finite.push(s.x);
             }
         }
@@ -259,5 +274,6 @@ pub fn reference_solutions(p: &PoseProblem, runs: usize) -> ReferenceSolutions {
         proper_real,
         mirror_real,
         runs: used,
+        failed,
     }
 }

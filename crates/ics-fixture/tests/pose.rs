@@ -16,10 +16,16 @@ fn planted_poses_are_found() {
             assert!(s.residual < 1e-9, "seed {seed}: residual {}", s.residual);
             assert!((s.rotation.determinant() - 1.0).abs() < 1e-9);
         }
-        let hit = sols
-            .iter()
-            .any(|s| (s.delta - d).abs() < 1e-8 && (s.rotation - r).amax() < 1e-7 && (s.translation - t).amax() < 1e-7);
-        assert!(hit, "seed {seed}: planted pose δ = {d} not among {:?}", sols.iter().map(|s| s.delta).collect::<Vec<_>>());
+        let hit = sols.iter().any(|s| {
+            (s.delta - d).abs() < 1e-8
+                && (s.rotation - r).amax() < 1e-7
+                && (s.translation - t).amax() < 1e-7
+        });
+        assert!(
+            hit,
+            "seed {seed}: planted pose δ = {d} not among {:?}",
+            sols.iter().map(|s| s.delta).collect::<Vec<_>>()
+        );
     }
 }
 
@@ -35,7 +41,11 @@ fn eigen_solver_matches_homotopy() {
         let (p, _, _, _) = planted_problem(seed);
         let eig = solve_pose(&p);
         let r = reference_solutions(&p, 3);
-        assert_eq!(r.finite, 8, "seed {seed}: {} finite solutions found", r.finite);
+        assert_eq!(
+            r.finite, 8,
+            "seed {seed}: {} finite solutions found",
+            r.finite
+        );
         for h in &r.proper_real {
             assert!(
                 eig.iter().any(|e| (e.delta - h.delta).abs() < 1e-7),
