@@ -28,6 +28,8 @@ enum Command {
     Part(cmd::part::PartCommand),
     /// Classify the mobility of a body under given finger contacts
     Mobility(cmd::mobility::MobilityArgs),
+    /// Enumerate every four-locator immobilizing fixture on the two-plate device (thesis ch. 3)
+    Fixture(cmd::fixture::FixtureArgs),
     /// Enumerate every immobilizing grasp of the pin-array gripper (thesis §4.3)
     Grasp(cmd::grasp::GraspArgs),
     /// Plan in-hand manipulation with the gripper over the capture graph (thesis §4.4)
@@ -43,6 +45,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Part(c) => cmd::part::run(c),
         Command::Mobility(a) => cmd::mobility::run(a),
+        Command::Fixture(a) => cmd::fixture::run(a),
         Command::Grasp(a) => cmd::grasp::run(a),
         Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Bench(c) => cmd::bench::run(c),

@@ -36,6 +36,10 @@ impl Progress {
         }
         Progress { bar, done }
     }
+    /// Set the total number of steps.
+    pub fn set_length(&self, total: u64) {
+        self.bar.set_length(total);
+    }
     /// Set the position.
     pub fn set(&self, pos: u64) {
         self.bar.set_position(pos);

@@ -14,55 +14,16 @@ use proptest::prelude::*;
 /// torque balance Σ λ_i p_i × n_i = 0.
 fn random_equilibrium_fixture(seed: u64) -> (Vec<SphereContact>, Vec<Real>) {
     let mut rng = SplitMix64::new(seed);
-    loop {
-        let n1 = rng.unit3();
-        let n2 = rng.unit3();
-        let n3 = rng.unit3();
-        let (a, b, c) = (
-            rng.uniform(0.2, 1.0),
-            rng.uniform(0.2, 1.0),
-            rng.uniform(0.2, 1.0),
-        );
-        let s = n1 * a + n2 * b + n3 * c;
-        let l4 = s.norm();
-        if l4 < 0.2 || n1.cross(&n2).dot(&n3).abs() < 0.1 {
-            continue;
-        }
-        let n4 = -s / l4;
-        let lam = [a, b, c, l4];
-        let pt = |rng: &mut SplitMix64| {
-            Vector3::new(
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.0, 1.0),
-            )
-        };
-        let p1 = pt(&mut rng);
-        let p2 = pt(&mut rng);
-        let mut p3 = pt(&mut rng);
-        let tau = |p3: &Vector3| p1.cross(&n1) * a + p2.cross(&n2) * b + p3.cross(&n3) * c;
-        let d = pt(&mut rng);
-        let denom = c * d.cross(&n3).dot(&n4);
-        if denom.abs() < 0.05 {
-            continue;
-        }
-        let sft = -tau(&p3).dot(&n4) / denom;
-        p3 += d * sft;
-        let t = tau(&p3);
-        let q = -t / l4;
-        let p4 = n4.cross(&q) + n4 * rng.uniform(-1.0, 1.0);
-        let ps = [p1, p2, p3, p4];
-        let ns = [n1, n2, n3, n4];
-        let contacts: Vec<SphereContact> = (0..4)
-            .map(|i| SphereContact {
-                point: Point3::from(ps[i]),
-                normal: ns[i],
-                radius: rng.uniform(0.0, 0.5),
-            })
-            .collect();
-        let total: Real = lam.iter().sum();
-        return (contacts, lam.iter().map(|l| l / total).collect());
-    }
+    let (ns, lam, ps) = ics_core::mobility::random_equilibrium(&mut rng);
+    let contacts: Vec<SphereContact> = (0..4)
+        .map(|i| SphereContact {
+            point: Point3::from(ps[i]),
+            normal: ns[i],
+            radius: rng.uniform(0.0, 0.5),
+        })
+        .collect();
+    let total: Real = lam.iter().sum();
+    (contacts, lam.iter().map(|l| l / total).collect())
 }
 
 #[test]

@@ -9,7 +9,9 @@ use ics_core::shapes;
 use ics_fixture::planted::planted_problem;
 use ics_fixture::pose::solve_pose;
 use ics_fixture::system::solve_by_homotopy;
-use ics_fixture::{all_fixtures, enumerate_fixtures, FixtureParams, Pruning, SearchOptions, TypeSelection};
+use ics_fixture::{
+    all_fixtures, enumerate_fixtures, FixtureParams, Pruning, SearchOptions, TypeSelection,
+};
 
 fn benches(c: &mut Criterion) {
     let problems: Vec<_> = (0..1000u64).map(|s| planted_problem(s).0).collect();
@@ -19,7 +21,11 @@ fn benches(c: &mut Criterion) {
     });
     g.sample_size(10);
     g.bench_function("homotopy reference (1 planted system)", |b| {
-        b.iter_batched(|| problems[0], |p| solve_by_homotopy(&p, &HomotopyOptions::default()).0.len(), BatchSize::SmallInput)
+        b.iter_batched(
+            || problems[0],
+            |p| solve_by_homotopy(&p, &HomotopyOptions::default()).0.len(),
+            BatchSize::SmallInput,
+        )
     });
     g.finish();
     let tet = shapes::builtin_tetrahedron();

@@ -162,14 +162,8 @@ pub fn verify_fixture(
     }
     // Equilibrium: least-squares weights of the world wrenches.
     let normals: Vec<Vector3> = (0..4).map(|i| placed.normal(f.faces[i])).collect();
-    let w = DMatrix::from_fn(6, 4, |row, i| {
-        let t = f.contacts[i].coords.cross(&normals[i]);
-        if row < 3 {
-            normals[i][row]
-        } else {
-            t[row - 3]
-        }
-    });
+    let wr = wrench_matrix(f, &normals);
+    let w = DMatrix::from_fn(6, 4, |row, i| wr[(i, row)]);
     let svd = w.clone().svd(true, true);
     let vt = svd.v_t.as_ref().expect("v_t");
     let (imin, smin) =
@@ -277,6 +271,19 @@ pub fn motion_gaps(
     let t = dr * f.translation + dt;
     let placed = part.transformed(&rot, &t);
     f.locator_centers.map(|c| placed.signed_distance(&c) - r)
+}
+
+/// The contact wrenches `(n, p × n)` of a fixture (world frame) as rows;
+/// the power of a twist `(v, ω)` on row i is `n·v + (p × n)·ω`.
+fn wrench_matrix(f: &Fixture, normals: &[Vector3]) -> SMatrix<Real, 4, 6> {
+    SMatrix::<Real, 4, 6>::from_fn(|i, k| {
+        let t = f.contacts[i].coords.cross(&normals[i]);
+        if k < 3 {
+            normals[i][k]
+        } else {
+            t[k - 3]
+        }
+    })
 }
 
 /// An orthonormal basis of the twists `(v, ω)` reciprocal to the four

@@ -2,7 +2,7 @@
 //!
 //! Self-contained SVG output: a small document builder in world
 //! coordinates ([`Svg`]), line plots ([`Plot`]) and orthographic views of
-//! polyhedra ([`SolidView`]), and the device pictures ([`gripper`]). No fonts or external renderers are needed;
+//! polyhedra ([`SolidView`]), and the device pictures ([`gripper`], [`fixture`]). No fonts or external renderers are needed;
 //! the files open in any browser.
 //!
 //! ```
@@ -14,6 +14,7 @@
 //! assert!(text.starts_with("<svg") && text.contains("<circle"));
 //! ```
 
+pub mod fixture;
 pub mod gripper;
 mod plot;
 mod solid;

@@ -12,6 +12,10 @@ pub enum BenchCommand {
     Grasp(GraspBench),
     /// §4.4.3: capture graph of the tetrahedron, dominance against all-pairs testing
     Manipulate(ManipulateBench),
+    /// Table 3.1: fixture candidates per pruning mode, and complete enumerations, K = 3..6
+    Fixture(super::bench_fixture::FixtureBench),
+    /// §3.4.3: the eigen pose solver against homotopy continuation (and PHCpack with --phc)
+    Pose(super::bench_fixture::PoseBench),
 }
 
 /// Arguments of `ics bench manipulate`.
@@ -49,6 +53,8 @@ pub fn run(c: BenchCommand) -> anyhow::Result<()> {
     match c {
         BenchCommand::Grasp(a) => grasp(a),
         BenchCommand::Manipulate(a) => manipulate(a),
+        BenchCommand::Fixture(a) => super::bench_fixture::fixture(a),
+        BenchCommand::Pose(a) => super::bench_fixture::pose(a),
     }
 }
 

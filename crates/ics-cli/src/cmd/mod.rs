@@ -1,7 +1,9 @@
 //! Subcommands.
 
 pub mod bench;
+pub mod bench_fixture;
 pub mod demo;
+pub mod fixture;
 pub mod grasp;
 pub mod manipulate;
 pub mod mobility;

@@ -144,6 +144,45 @@ impl PolySystem {
             .map(|p| p.degree().max(1) as u64)
             .product()
     }
+    /// The system in PHCpack's input format (`n`, then one polynomial per
+    /// line ending in `;`, variables `x1..xn`; real coefficients only, the
+    /// imaginary parts are dropped).
+    ///
+    /// ```
+    /// use ics_core::homotopy::{PolySystem, Polynomial};
+    /// let mut p = Polynomial::new(1);
+    /// p.add_real(1.0, &[2]);
+    /// p.add_real(-2.0, &[0]);
+    /// let s = PolySystem::new(vec![p]).to_phc();
+    /// assert!(s.starts_with("1\n") && s.contains("x1^2") && s.trim_end().ends_with(';'));
+    /// ```
+    pub fn to_phc(&self) -> String {
+        let mut out = format!("{}\n", self.nvars());
+        for p in &self.polys {
+            let mut line = String::new();
+            for t in &p.terms {
+                let c = t.coeff.re;
+                if c == 0.0 {
+                    continue;
+                }
+                line.push_str(if c < 0.0 { " - " } else { " + " });
+                line.push_str(&format!("{:.17e}", c.abs()).replace('e', "E"));
+                for (k, &e) in t.exps.iter().enumerate() {
+                    match e {
+                        0 => {}
+                        1 => line.push_str(&format!("*x{}", k + 1)),
+                        _ => line.push_str(&format!("*x{}^{e}", k + 1)),
+                    }
+                }
+            }
+            if line.is_empty() {
+                line.push_str(" 0");
+            }
+            out.push_str(line.trim_start_matches(" + "));
+            out.push_str(";\n");
+        }
+        out
+    }
     /// Largest residual `|f_i(x)| / scale_i`.
     pub fn residual(&self, x: &[Complex64]) -> f64 {
         self.polys

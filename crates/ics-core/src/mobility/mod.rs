@@ -11,6 +11,7 @@
 //! Every test returns a value that explains itself.
 
 mod equilibrium;
+mod random;
 mod second_order;
 mod stability;
 
@@ -18,6 +19,7 @@ pub use equilibrium::{
     closure, equilibrium, essential_equilibrium, first_order_escape, max_min_equilibrium, Closure,
     Equilibrium, EssentialEquilibrium,
 };
+pub use random::random_equilibrium;
 pub use second_order::{
     classify2, classify3, curvature_matrix3, curvature_scalar2, DiscContact, EscapeOrder,
     Mobility2, Mobility3, SphereContact,

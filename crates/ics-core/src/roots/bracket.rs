@@ -135,7 +135,7 @@ fn root_bound(c: &[Real]) -> Real {
 /// ```
 /// use ics_core::roots::real_roots_small;
 /// // (x − 1)(x + 2)(x − 3)(x² + 1)
-/// let c = [6.0, -5.0, 4.0, -5.0, -2.0, 1.0];
+/// let c = [6.0, -5.0, 4.0, -4.0, -2.0, 1.0];
 /// let r = real_roots_small(&c, 1e-12);
 /// assert_eq!(r.len(), 3);
 /// assert!((r.as_slice()[0] + 2.0).abs() < 1e-14);
@@ -254,7 +254,7 @@ pub fn real_roots_small(c: &[Real], tangent_tol: Real) -> SmallRoots {
 /// ```
 /// use ics_core::roots::real_roots_bracketed;
 /// // (x − 1)(x + 2)(x − 3)(x² + 1)
-/// let c = [6.0, -5.0, 4.0, -5.0, -2.0, 1.0];
+/// let c = [6.0, -5.0, 4.0, -4.0, -2.0, 1.0];
 /// let r = real_roots_bracketed(&c, 1e-12);
 /// assert_eq!(r.len(), 3);
 /// assert!((r[0] + 2.0).abs() < 1e-14 && (r[1] - 1.0).abs() < 1e-14 && (r[2] - 3.0).abs() < 1e-14);

@@ -2,6 +2,7 @@
 //! report folder (index.html plus JSON and SVG files).
 
 mod core;
+mod fixture;
 mod gripper;
 mod manipulate;
 mod mobility;
@@ -26,10 +27,11 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 5] = [
+    let sections: [(&str, SectionFn); 6] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
+        ("modular fixtures", fixture::section),
         ("gripper grasps", gripper::section),
         ("in-hand manipulation", manipulate::section),
     ];
