@@ -34,6 +34,9 @@ enum Command {
     Grasp(cmd::grasp::GraspArgs),
     /// Plan in-hand manipulation with the gripper over the capture graph (thesis §4.4)
     Manipulate(cmd::manipulate::ManipulateArgs),
+    /// Three disc robots: grasp, cage and manipulate a polygon (thesis ch. 5)
+    #[command(subcommand)]
+    Robots(cmd::robots::RobotsCommand),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -48,6 +51,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fixture(a) => cmd::fixture::run(a),
         Command::Grasp(a) => cmd::grasp::run(a),
         Command::Manipulate(a) => cmd::manipulate::run(a),
+        Command::Robots(c) => cmd::robots::run(c),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
     }

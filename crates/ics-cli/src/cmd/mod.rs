@@ -8,3 +8,4 @@ pub mod grasp;
 pub mod manipulate;
 pub mod mobility;
 pub mod part;
+pub mod robots;

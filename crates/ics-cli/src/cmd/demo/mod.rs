@@ -7,6 +7,7 @@ mod gripper;
 mod manipulate;
 mod mobility;
 mod parts;
+mod robots;
 
 use crate::report::Report;
 use clap::Args;
@@ -27,13 +28,14 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 6] = [
+    let sections: [(&str, SectionFn); 7] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
         ("modular fixtures", fixture::section),
         ("gripper grasps", gripper::section),
         ("in-hand manipulation", manipulate::section),
+        ("three disc robots", robots::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();

@@ -1,0 +1,207 @@
+//! δ*, the orientation range and the capture triangle I checked by brute
+//! force: a flood fill of the discretized (x, y, θ) free space.
+
+use ics_core::geometry::ConvexPolygon;
+use ics_core::math::{Point2, Real};
+use ics_core::rng::SplitMix64;
+use ics_core::shapes::{equilateral_triangle, irregular_pentagon, irregular_quadrilateral};
+use ics_core::Tolerances;
+use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
+use ics_robots::grasp::{immobilizable_triples, rotate};
+use ics_robots::{analyze_cage, immobilizing_grasp, CageAnalysis, Pose2};
+
+fn params(a: &CageAnalysis, cells: Real) -> FloodParams {
+    let arm = a
+        .grasp
+        .robots()
+        .iter()
+        .map(|q| (q - Point2::from(a.grasp.pose.translation)).norm())
+        .fold(0.0, Real::max);
+    let h = a.delta_star / cells;
+    // Keep the rotational part of the cell margin no larger than the translational one.
+    FloodParams {
+        cell: h,
+        dtheta: (h / arm).min(0.01),
+        bound: 4.0 * a.grasp.polygon.diameter(),
+        max_cells: 30_000_000,
+    }
+}
+
+fn robots_at(a: &CageAnalysis, delta: Real) -> [Point2; 3] {
+    let mut q = a.grasp.robots();
+    q[0] = a.robot0_at(delta);
+    q
+}
+
+/// Bounded below δ* (model and true geometry, over-approximated free
+/// space) and escaping above it (model, under-approximated free space).
+fn check_delta_star(a: &CageAnalysis, eps: Real, cells: Real) {
+    let p = params(a, cells);
+    let g = &a.grasp;
+    let model = Geometry::Model { lines: g.lines };
+    let truth = Geometry::True {
+        polygon: g.polygon.clone(),
+        radius: g.robot_radius,
+    };
+    let below = a.delta_star * (1.0 - eps);
+    let above = a.delta_star * (1.0 + eps);
+    let q = robots_at(a, below);
+    for geo in [&model, &truth] {
+        let r = flood_fill(geo, &q, &g.pose, FloodMode::Possible, &p);
+        assert!(
+            matches!(r, FloodResult::Bounded { .. }),
+            "not bounded at δ*(1−ε) = {below}: {r:?} ({:?})",
+            a.critical
+        );
+    }
+    // The escape may pass through thin triangles T(θ) near a range end:
+    // refine the grid before concluding.
+    let q = robots_at(a, above);
+    let mut r = FloodResult::SeedBlocked;
+    for refine in [1.0, 2.5, 5.0] {
+        r = flood_fill(
+            &model,
+            &q,
+            &a.interior_pose(above),
+            FloodMode::Definite,
+            &params(a, cells * refine),
+        );
+        if matches!(r, FloodResult::Escaped { .. }) {
+            break;
+        }
+    }
+    assert!(
+        matches!(r, FloodResult::Escaped { .. }),
+        "no escape at δ*(1+ε) = {above}: {r:?} ({:?})",
+        a.critical
+    );
+}
+
+#[test]
+fn thesis_triangle_delta_star_by_flood_fill() {
+    let tri = equilateral_triangle(125.0);
+    let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::new(20.0, -10.0, 0.4)).unwrap();
+    let a = analyze_cage(&g, -g.world_normal(0)).unwrap();
+    check_delta_star(&a, 0.1, 60.0);
+    check_delta_star(&a, 0.05, 120.0);
+    // The orientation range at δ: the contact curve's roots bracket θ0.
+    let [lo, hi] = a.theta_range;
+    assert!(lo < 0.4 && hi > 0.4);
+    assert!(a.contact_delta(lo).unwrap() - a.delta_star < 1e-9);
+    assert!(a.contact_delta(hi).unwrap() - a.delta_star < 1e-9);
+}
+
+fn random_polygon(rng: &mut SplitMix64) -> ConvexPolygon {
+    let n = 3 + (rng.next_u64() % 4) as usize;
+    let mut ang: Vec<Real> = (0..n)
+        .map(|_| rng.uniform(0.0, std::f64::consts::TAU))
+        .collect();
+    ang.sort_by(|a, b| a.total_cmp(b));
+    let r = rng.uniform(40.0, 70.0);
+    let v = ang
+        .iter()
+        .map(|t| Point2::new(r * t.cos(), r * t.sin()))
+        .collect();
+    ConvexPolygon::new(v, &Tolerances::default()).unwrap_or_else(|_| irregular_pentagon(100.0))
+}
+
+#[test]
+fn random_grasps_delta_star_by_flood_fill() {
+    let mut rng = SplitMix64::new(2024);
+    let mut checked = 0;
+    let mut shapes = vec![irregular_quadrilateral(100.0), irregular_pentagon(100.0)];
+    while shapes.len() < 16 {
+        shapes.push(random_polygon(&mut rng));
+    }
+    for poly in shapes {
+        let r = rng.uniform(5.0, 25.0);
+        let triples = immobilizable_triples(&poly, r);
+        let Some(g) = triples.get((rng.next_u64() as usize) % triples.len().max(1)) else {
+            continue;
+        };
+        let pose = Pose2::new(
+            rng.uniform(-50.0, 50.0),
+            rng.uniform(-50.0, 50.0),
+            rng.uniform(-3.0, 3.0),
+        );
+        let g = g.at_pose(pose);
+        // A direction within 50° of the outward normal.
+        let dir = rotate(&(-g.world_normal(0)), rng.uniform(-0.9, 0.9));
+        let Ok(a) = analyze_cage(&g, dir) else {
+            continue;
+        };
+        if a.delta_star > 3.0 * poly.diameter() || a.delta_star < 0.1 * poly.diameter() {
+            continue; // the grid would be too coarse (or too fine) for this cage
+        }
+        check_delta_star(&a, 0.1, 60.0);
+        checked += 1;
+    }
+    assert!(checked >= 5, "only {checked} random grasps checked");
+}
+
+#[test]
+fn capture_triangle_points_keep_the_cage() {
+    let mut rng = SplitMix64::new(77);
+    for (poly, radius, edges) in [
+        (equilateral_triangle(125.0), 31.0, [0, 1, 2]),
+        (irregular_pentagon(100.0), 12.0, [0, 2, 3]),
+    ] {
+        let Ok(g) = immobilizing_grasp(&poly, radius, edges, Pose2::new(5.0, 5.0, -0.3)) else {
+            let t = immobilizable_triples(&poly, radius);
+            panic!(
+                "edges {edges:?} not immobilizable; these are: {:?}",
+                t.iter().map(|g| g.edges).collect::<Vec<_>>()
+            );
+        };
+        let a = analyze_cage(&g, -g.world_normal(0)).unwrap();
+        assert!(a.capture.gamma > std::f64::consts::FRAC_PI_2);
+        assert!(a.capture_delta <= a.delta_star);
+        // Lemma 1 at 85% of capture_delta, so that the resolution-limited
+        // flood fill has slack near the two sides through the apex (those
+        // sides are critical at δ*).
+        let tri = a.triangle_at(0.85 * a.capture_delta).unwrap();
+        let p = params(&a, 60.0);
+        let [c, x1, x2] = tri.vertices;
+        for k in 0..6 {
+            // Random interior point, including near the apex (k = 0).
+            let (u, v) = if k == 0 {
+                (0.02, 0.02)
+            } else {
+                (rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0))
+            };
+            let (u, v) = if u + v > 1.0 {
+                (1.0 - u, 1.0 - v)
+            } else {
+                (u, v)
+            };
+            let d = c + (x1 - c) * u + (x2 - c) * v;
+            assert!(tri.contains(&d, 1e-9));
+            let mut q = g.robots();
+            q[0] = d;
+            for geo in [
+                Geometry::Model { lines: g.lines },
+                Geometry::True {
+                    polygon: poly.clone(),
+                    radius,
+                },
+            ] {
+                let r = flood_fill(&geo, &q, &g.pose, FloodMode::Possible, &p);
+                assert!(
+                    matches!(r, FloodResult::Bounded { .. }),
+                    "robot 0 at {d:?} in I: {r:?}"
+                );
+            }
+        }
+        // Outside I beyond the apex, along the opening direction: escapes (model).
+        let mut q = g.robots();
+        q[0] = a.robot0_at(a.delta_star * 1.08);
+        let r = flood_fill(
+            &Geometry::Model { lines: g.lines },
+            &q,
+            &a.interior_pose(a.delta_star * 1.08),
+            FloodMode::Definite,
+            &p,
+        );
+        assert!(matches!(r, FloodResult::Escaped { .. }), "{r:?}");
+    }
+}
