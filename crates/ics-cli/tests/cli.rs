@@ -35,6 +35,7 @@ fn help_lists_every_subcommand() {
         "fixture",
         "grasp",
         "manipulate",
+        "robots",
         "bench",
         "demo",
     ] {
@@ -145,6 +146,7 @@ fn demo_writes_a_report() {
         "fixture",
         "gripper",
         "manipulation",
+        "robots",
     ] {
         assert!(
             html.contains(&format!("id=\"{id}\"")),
@@ -532,4 +534,298 @@ fn fixture_rejects_bad_input() {
         assert!(!stderr(&o).contains("panicked"));
         assert!(!stderr(&o).is_empty());
     }
+}
+
+fn json_of(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", stderr(o));
+    serde_json::from_str(&stdout(o)).expect("valid JSON")
+}
+
+fn pt(v: &serde_json::Value) -> [f64; 2] {
+    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
+}
+
+#[test]
+fn robots_grasp_json_is_consistent() {
+    let j = json_of(&ics(&[
+        "robots",
+        "grasp",
+        "triangle",
+        "--edges",
+        "0,1,2",
+        "--robot-radius",
+        "31",
+        "--pose",
+        "10,-5,0.3",
+        "--json",
+    ]));
+    for k in [
+        "polygon",
+        "robot_radius",
+        "edges",
+        "robots",
+        "pose",
+        "delta_star",
+        "direction",
+        "theta_range",
+        "capture_delta",
+        "capture_triangle",
+    ] {
+        assert!(j.get(k).is_some(), "missing {k}");
+    }
+    let ds = j["delta_star"].as_f64().unwrap();
+    assert!(ds > 40.0 && ds < 46.0, "δ* {ds}");
+    let th = j["pose"]["theta"].as_f64().unwrap();
+    let r = &j["theta_range"];
+    assert!(r[0].as_f64().unwrap() < th && r[1].as_f64().unwrap() > th);
+    // Default direction: the outward normal of edge a, i.e. −R(θ) n_inward(0).
+    let d = pt(&j["direction"]);
+    let n = pt(&j["polygon"]["normals"][0]);
+    let (s, c) = th.sin_cos();
+    let out = [-(c * n[0] - s * n[1]), -(s * n[0] + c * n[1])];
+    assert!((d[0] - out[0]).abs() < 1e-9 && (d[1] - out[1]).abs() < 1e-9);
+    // The capture triangle's apex is robot 0 opened by capture_delta.
+    let q0 = pt(&j["robots"][0]);
+    let cd = j["capture_delta"].as_f64().unwrap();
+    let apex = pt(&j["capture_triangle"][0]);
+    assert!(
+        (apex[0] - q0[0] - cd * d[0]).abs() < 1e-6 && (apex[1] - q0[1] - cd * d[1]).abs() < 1e-6
+    );
+    // A direction opposite to the outward normal is rejected.
+    let o = ics(&[
+        "robots",
+        "grasp",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--direction",
+        "90",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("direction"));
+    let o = ics(&[
+        "robots",
+        "grasp",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--direction",
+        "-60",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn robots_reject_bad_input() {
+    for (args, needle) in [
+        (
+            vec![
+                "robots",
+                "grasp",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--edges",
+                "0,1",
+            ],
+            "three edge",
+        ),
+        (
+            vec![
+                "robots",
+                "grasp",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--edges",
+                "0,1,5",
+            ],
+            "edge 5",
+        ),
+        (
+            vec!["robots", "grasp", "triangle", "--robot-radius", "-1"],
+            "radius",
+        ),
+        (
+            vec!["robots", "grasp", "cube", "--robot-radius", "1"],
+            "cube",
+        ),
+        (
+            vec![
+                "robots",
+                "grasp",
+                "no-such-file.json",
+                "--robot-radius",
+                "1",
+            ],
+            "no-such-file.json",
+        ),
+        (
+            vec![
+                "robots",
+                "plan",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--start",
+                "0,0",
+                "--goal",
+                "1,1,1",
+            ],
+            "--start",
+        ),
+        (
+            vec![
+                "robots",
+                "plan",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--start",
+                "0,0,0",
+                "--goal",
+                "1,x,1",
+            ],
+            "--goal",
+        ),
+        (
+            vec![
+                "robots",
+                "plan",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--start",
+                "0,0,0",
+                "--goal",
+                "1,1,1",
+                "--obstacles",
+                "missing-obstacles.json",
+            ],
+            "missing-obstacles.json",
+        ),
+        (
+            vec![
+                "robots",
+                "plan",
+                "triangle",
+                "--robot-radius",
+                "31",
+                "--start",
+                "0,0,0",
+                "--goal",
+                "1,1,1",
+                "--safety",
+                "1.5",
+            ],
+            "safety",
+        ),
+    ] {
+        let o = ics(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+    }
+    // A square has no immobilizable edge triple with parallel edges 0, 2.
+    let dir = std::env::temp_dir().join(format!("ics-robots-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let sq = dir.join("square.json");
+    std::fs::write(&sq, r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]]}"#).unwrap();
+    let o = ics(&[
+        "robots",
+        "grasp",
+        sq.to_str().unwrap(),
+        "--robot-radius",
+        "0.1",
+        "--edges",
+        "0,1,2",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("cannot be immobilized"),
+        "{}",
+        stderr(&o)
+    );
+    // An unwritable SVG path: exit 2, nothing half-written.
+    let o = ics(&[
+        "robots",
+        "plan",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "10,0,0",
+        "--svg",
+        "/nonexistent-dir/plan.svg",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn robots_plan_json_replays_to_the_goal() {
+    let dir = std::env::temp_dir().join(format!("ics-robots-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("plan.svg");
+    let j = json_of(&ics(&[
+        "robots",
+        "plan",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "650,120,1",
+        "--obstacles",
+        "data/parts/obstacles.json",
+        "--json",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]));
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    let mut q: Vec<[f64; 2]> = j["robots_start"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(pt)
+        .collect();
+    let steps = j["steps"].as_array().unwrap();
+    assert!(steps.len() > 10);
+    assert_eq!(j["counts"]["steps"].as_u64().unwrap() as usize, steps.len());
+    let mut last = None;
+    for s in steps {
+        let r = s["robot"].as_u64().unwrap() as usize;
+        let from = pt(&s["from"]);
+        assert!((from[0] - q[r][0]).abs() < 1e-6 && (from[1] - q[r][1]).abs() < 1e-6);
+        let to = pt(&s["to"]);
+        match s["motion"].as_str().unwrap() {
+            "line" => {}
+            "arc" => {
+                let c = pt(&s["center"]);
+                let a = s["angle"].as_f64().unwrap();
+                let (sn, cs) = a.sin_cos();
+                let (dx, dy) = (from[0] - c[0], from[1] - c[1]);
+                let rot = [c[0] + cs * dx - sn * dy, c[1] + sn * dx + cs * dy];
+                assert!((rot[0] - to[0]).abs() < 1e-6 && (rot[1] - to[1]).abs() < 1e-6);
+            }
+            m => panic!("unknown motion {m}"),
+        }
+        q[r] = to;
+        if !s["pose_after"].is_null() {
+            last = Some(s["pose_after"].clone());
+        }
+    }
+    let last = last.unwrap();
+    let t = pt(&last["translation"]);
+    assert!((t[0] - 650.0).abs() < 1e-6 && (t[1] - 120.0).abs() < 1e-6);
+    assert!((last["theta"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+    // The final robots are the ones the JSON reports.
+    for (i, f) in j["robots_final"].as_array().unwrap().iter().enumerate() {
+        let f = pt(f);
+        assert!((f[0] - q[i][0]).abs() < 1e-6 && (f[1] - q[i][1]).abs() < 1e-6);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

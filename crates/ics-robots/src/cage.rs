@@ -382,6 +382,38 @@ fn curves(grasp: &Grasp, dir: &Vector2) -> (Sinusoid, Sinusoid, Vec<CriticalCurv
 /// assert!(a.capture.gamma > std::f64::consts::FRAC_PI_2);
 /// ```
 pub fn analyze_cage(grasp: &Grasp, direction: Vector2) -> Result<CageAnalysis, RobotsError> {
+    analyze_cage_with(grasp, direction, &CageOptions::default())
+}
+
+/// Options of [`analyze_cage_with`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CageOptions {
+    /// The smallest angle γ at the apex of the capture triangle. Lemma 1
+    /// needs γ obtuse (the default, π/2); a larger value bisects
+    /// `capture_delta` further down, for a smaller, more conservative I.
+    pub gamma_min: Real,
+}
+
+impl Default for CageOptions {
+    fn default() -> Self {
+        CageOptions {
+            gamma_min: FRAC_PI_2,
+        }
+    }
+}
+
+/// [`analyze_cage`] with explicit options.
+pub fn analyze_cage_with(
+    grasp: &Grasp,
+    direction: Vector2,
+    opts: &CageOptions,
+) -> Result<CageAnalysis, RobotsError> {
+    if !(opts.gamma_min >= FRAC_PI_2 && opts.gamma_min < PI) {
+        return Err(RobotsError::InvalidParameter(format!(
+            "gamma_min must be in [π/2, π) (got {})",
+            opts.gamma_min
+        )));
+    }
     let dn = direction.norm();
     if !(dn.is_finite() && dn > 0.0) {
         return Err(RobotsError::InvalidParameter(
@@ -463,7 +495,7 @@ pub fn analyze_cage(grasp: &Grasp, direction: Vector2) -> Result<CageAnalysis, R
         .ok_or_else(|| RobotsError::InvalidParameter("orientation range undefined at δ*".into()))?;
     // Lemma 1 needs γ = π − (θ'' − θ') obtuse; bisect the opening if not.
     let width = |d: Real| range_at(&f0, &g, theta0, d).map(|r| r[1] - r[0]);
-    let limit = FRAC_PI_2 * (1.0 - 1e-9);
+    let limit = (PI - opts.gamma_min) * (1.0 - 1e-9);
     let capture_delta = if width(delta_star).is_some_and(|w| w < limit) {
         delta_star
     } else {

@@ -23,7 +23,7 @@ pub mod motion;
 pub mod obstacles;
 pub mod planner;
 
-pub use cage::{analyze_cage, CageAnalysis, CaptureTriangle};
+pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, CaptureTriangle};
 pub use error::RobotsError;
 pub use grasp::{immobilizing_grasp, Grasp, Pose2};
 pub use motion::{Motion, Step};

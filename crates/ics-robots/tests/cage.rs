@@ -8,7 +8,9 @@ use ics_core::shapes::{equilateral_triangle, irregular_pentagon, irregular_quadr
 use ics_core::Tolerances;
 use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
 use ics_robots::grasp::{immobilizable_triples, rotate};
-use ics_robots::{analyze_cage, immobilizing_grasp, CageAnalysis, Pose2};
+use ics_robots::{
+    analyze_cage, analyze_cage_with, immobilizing_grasp, CageAnalysis, CageOptions, Pose2,
+};
 
 fn params(a: &CageAnalysis, cells: Real) -> FloodParams {
     let arm = a
@@ -204,4 +206,137 @@ fn capture_triangle_points_keep_the_cage() {
         );
         assert!(matches!(r, FloodResult::Escaped { .. }), "{r:?}");
     }
+}
+
+/// Direct enclosure test at (θ, δ), from the geometry: intersect the three
+/// contact lines, and check that T(θ) is non-empty and that every vertex
+/// has both its contacts inside their edges. `None` when T(θ) is empty.
+fn enclosed(a: &CageAnalysis, theta: Real, delta: Real) -> Option<bool> {
+    let g = &a.grasp;
+    let q = robots_at(a, delta);
+    let n: Vec<_> = (0..3).map(|i| rotate(&g.lines[i].normal, theta)).collect();
+    let b: Vec<Real> = (0..3)
+        .map(|i| n[i].dot(&q[i].coords) - g.lines[i].offset)
+        .collect();
+    let vertex = |i: usize, j: usize| {
+        let det = n[i].x * n[j].y - n[i].y * n[j].x;
+        ics_core::math::Vector2::new(
+            (b[i] * n[j].y - b[j] * n[i].y) / det,
+            (n[i].x * b[j] - n[j].x * b[i]) / det,
+        )
+    };
+    let v01 = vertex(0, 1);
+    if n[2].dot(&v01) < b[2] {
+        return None;
+    }
+    let scale = g.polygon.diameter();
+    for (i, j) in [(0, 1), (1, 0), (1, 2), (2, 1), (0, 2), (2, 0)] {
+        let t = vertex(i, j);
+        let pose = Pose2 {
+            theta,
+            translation: t,
+        };
+        let p = pose.inverse_apply(&q[i]);
+        let eta = g.lines[i].direction.dot(&p.coords);
+        if eta < g.lines[i].eta_min - 1e-12 * scale || eta > g.lines[i].eta_max + 1e-12 * scale {
+            return Some(false);
+        }
+    }
+    Some(true)
+}
+
+/// Scan θ from θ0 outwards while T(θ) is non-empty; `true` when every
+/// scanned orientation is enclosed.
+fn scan_enclosed(a: &CageAnalysis, delta: Real, samples: usize) -> bool {
+    let th0 = a.theta0();
+    for sign in [1.0, -1.0] {
+        for k in 0..samples {
+            let th = th0 + sign * std::f64::consts::FRAC_PI_2 * k as Real / samples as Real;
+            match enclosed(a, th, delta) {
+                None => break,
+                Some(false) => return false,
+                Some(true) => {}
+            }
+        }
+    }
+    true
+}
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, .. ProptestConfig::default() })]
+
+    /// δ* is where the directly computed enclosure first fails.
+    #[test]
+    fn delta_star_matches_a_direct_scan(seed in 0u64..1_000_000) {
+        let mut rng = SplitMix64::new(seed);
+        let poly = random_polygon(&mut rng);
+        let radius = rng.uniform(2.0, 20.0);
+        let triples = immobilizable_triples(&poly, radius);
+        prop_assume!(!triples.is_empty());
+        let g = triples[(rng.next_u64() as usize) % triples.len()]
+            .at_pose(Pose2::new(rng.uniform(-30.0, 30.0), rng.uniform(-30.0, 30.0), rng.uniform(-3.0, 3.0)));
+        let dir = rotate(&(-g.world_normal(0)), rng.uniform(-0.8, 0.8));
+        let a = analyze_cage(&g, dir);
+        prop_assume!(a.is_ok());
+        let a = a.unwrap();
+        prop_assert!(scan_enclosed(&a, a.delta_star * 0.99, 20_000), "enclosure fails below δ* {}", a.delta_star);
+        prop_assert!(!scan_enclosed(&a, a.delta_star * 1.01, 20_000), "enclosure holds above δ* {} ({:?})", a.delta_star, a.critical);
+    }
+
+    /// A rigid motion of the whole scene moves δ*, the orientation range
+    /// and the capture triangle with the part.
+    #[test]
+    fn cage_moves_with_the_part(x in -100.0..100.0f64, y in -100.0..100.0f64, th in -3.0..3.0f64) {
+        let poly = irregular_pentagon(100.0);
+        let g0 = immobilizable_triples(&poly, 10.0).remove(0);
+        let a0 = analyze_cage(&g0, -g0.world_normal(0)).unwrap();
+        let pose = Pose2::new(x, y, th);
+        let g1 = g0.at_pose(pose);
+        let a1 = analyze_cage(&g1, -g1.world_normal(0)).unwrap();
+        prop_assert!((a1.delta_star - a0.delta_star).abs() < 1e-9 * a0.delta_star);
+        prop_assert!((a1.theta_range[0] - a0.theta_range[0] - th).abs() < 1e-9);
+        prop_assert!((a1.theta_range[1] - a0.theta_range[1] - th).abs() < 1e-9);
+        for k in 0..3 {
+            let moved = pose.apply(&a0.capture.vertices[k]);
+            prop_assert!((moved - a1.capture.vertices[k]).norm() < 1e-8);
+        }
+    }
+}
+
+/// When γ would be acute at δ*, `capture_delta` is bisected down to where
+/// γ is (just) obtuse, and the triangle is built there. Random grasps
+/// rarely need it (the widest range seen in 3,000 random polygons was 80°),
+/// so the test raises `gamma_min` to force the bisection, and checks the
+/// resulting triangle by flood fill.
+#[test]
+fn capture_delta_bisection() {
+    let tri = equilateral_triangle(125.0);
+    let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::new(3.0, 4.0, 0.5)).unwrap();
+    let plain = analyze_cage(&g, -g.world_normal(0)).unwrap();
+    assert_eq!(plain.capture_delta, plain.delta_star);
+    let gamma_min = 150f64.to_radians();
+    let a = analyze_cage_with(&g, -g.world_normal(0), &CageOptions { gamma_min }).unwrap();
+    assert_eq!(a.delta_star, plain.delta_star);
+    assert!(a.capture_delta < a.delta_star);
+    assert!(a.capture.gamma >= gamma_min && a.capture.gamma < gamma_min + 1e-6);
+    let r = a.range_at(a.capture_delta).unwrap();
+    assert!((std::f64::consts::PI - (r[1] - r[0]) - a.capture.gamma).abs() < 1e-12);
+    // Points of the smaller triangle keep the cage.
+    let p = params(&a, 60.0);
+    let [c, x1, x2] = a.capture.vertices;
+    for (u, v) in [(0.01, 0.01), (0.3, 0.3), (0.9, 0.05), (0.05, 0.9)] {
+        let mut q = g.robots();
+        q[0] = c + (x1 - c) * u + (x2 - c) * v;
+        let res = flood_fill(
+            &Geometry::Model { lines: g.lines },
+            &q,
+            &g.pose,
+            FloodMode::Possible,
+            &p,
+        );
+        assert!(matches!(res, FloodResult::Bounded { .. }), "{res:?}");
+    }
+    assert!(analyze_cage_with(&g, -g.world_normal(0), &CageOptions { gamma_min: 1.0 }).is_err());
 }
