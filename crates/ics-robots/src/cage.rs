@@ -29,7 +29,7 @@
 //! `(p_s q_c − p_c q_s) + p_0 (q_c sin θ − q_s cos θ) = 0`).
 
 use crate::error::RobotsError;
-use crate::grasp::{rotate, Grasp, Pose2};
+use crate::grasp::{rotate, Grasp, GrownEdge, Pose2};
 use ics_core::math::{cross2, wrap_angle, Point2, Real, Vector2};
 use ics_core::roots::{solve_cos_sin, TrigQuadratic};
 use serde::{Deserialize, Serialize};
@@ -310,11 +310,18 @@ fn triangle(grasp: &Grasp, dir: &Vector2, delta: Real, r: [Real; 2]) -> Option<C
 /// The contact curve and critical curves of a grasp with robot 0 opening
 /// along the unit `direction`.
 fn curves(grasp: &Grasp, dir: &Vector2) -> (Sinusoid, Sinusoid, Vec<CriticalCurve>) {
-    // Work with world-frame normals at θ = 0 so that θ is absolute:
-    // N_i(θ) = R(θ) n_i with n_i in the polygon frame.
-    let q = grasp.robots();
-    let l = &grasp.lines;
-    let w = &grasp.weights;
+    contact_and_critical(&grasp.lines, &grasp.weights, &grasp.robots(), dir)
+}
+
+/// The contact curve (5.3) as `F(θ, δ) = F0(θ) + δ G(θ)` for robots at `q`
+/// (robot 0 opening along the unit `dir`).
+fn contact_curve(
+    lines: &[GrownEdge; 3],
+    w: &[Real; 3],
+    q: &[Point2; 3],
+    dir: &Vector2,
+) -> (Sinusoid, Sinusoid) {
+    let l = lines;
     let mut f0 = Sinusoid::default();
     for i in 0..3 {
         f0 = f0.add(Sinusoid {
@@ -324,6 +331,84 @@ fn curves(grasp: &Grasp, dir: &Vector2) -> (Sinusoid, Sinusoid, Vec<CriticalCurv
         f0 = f0.add(Sinusoid::rotated_dot(&l[i].normal, &q[i].coords).scale(-w[i]));
     }
     let g = Sinusoid::rotated_dot(&l[0].normal, dir).scale(-w[0]);
+    (f0, g)
+}
+
+/// The stationary points of the contact curve `δ_c = −F0/G` (eq. 5.4):
+/// `(s_F c_G − c_F s_G) + k_F (c_G sin θ − s_G cos θ) = 0`. Returns each
+/// orientation with `true` when it is physically achievable (robot 0 can
+/// touch: G > 0) and a minimum of the curve.
+pub fn equilibrium_orientations(f0: &Sinusoid, g: &Sinusoid) -> Vec<(Real, bool)> {
+    solve_cos_sin(-f0.k * g.s, f0.k * g.c, -(f0.s * g.c - f0.c * g.s))
+        .into_iter()
+        .map(|th| {
+            let gv = g.eval(th);
+            let ok = gv > 0.0 && {
+                let h = 1e-4;
+                let d = |t: Real| -f0.eval(t) / g.eval(t);
+                d(th + h) >= d(th) && d(th - h) >= d(th)
+            };
+            (th, ok)
+        })
+        .collect()
+}
+
+/// Where robot 0, moving from `robots[0]` along `direction` with robots 1
+/// and 2 fixed, immobilizes the polygon (thesis §5.2.2): the physically
+/// achievable root of (5.4), the opening δ there (negative: robot 0 must
+/// advance by −δ along `direction`), and the pose. `None` when no root is
+/// physical.
+///
+/// ```
+/// use ics_core::shapes::equilateral_triangle;
+/// use ics_robots::cage::immobilizing_pose;
+/// use ics_robots::{immobilizing_grasp, Pose2};
+/// let tri = equilateral_triangle(125.0);
+/// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::new(5.0, 2.0, 0.7)).unwrap();
+/// let mut q = g.robots();
+/// let out = -g.world_normal(0);
+/// q[0] += out * 20.0; // robot 0 opened by 20
+/// let (pose, delta) = immobilizing_pose(&g.lines, &g.weights, &q, out).unwrap();
+/// assert!((pose.theta - 0.7).abs() < 1e-9 && (delta + 20.0).abs() < 1e-9);
+/// assert!((pose.translation - g.pose.translation).norm() < 1e-9);
+/// ```
+pub fn immobilizing_pose(
+    lines: &[GrownEdge; 3],
+    weights: &[Real; 3],
+    robots: &[Point2; 3],
+    direction: Vector2,
+) -> Option<(Pose2, Real)> {
+    let dir = direction / direction.norm();
+    let (f0, g) = contact_curve(lines, weights, robots, &dir);
+    let (th, _) = equilibrium_orientations(&f0, &g)
+        .into_iter()
+        .find(|r| r.1)?;
+    let delta = -f0.eval(th) / g.eval(th);
+    let mut q = *robots;
+    q[0] += dir * delta;
+    let n: Vec<Vector2> = (0..3).map(|i| rotate(&lines[i].normal, th)).collect();
+    let b: Vec<Real> = (0..3)
+        .map(|i| n[i].dot(&q[i].coords) - lines[i].offset)
+        .collect();
+    let t = line_intersection(&n[0], b[0], &n[1], b[1])?;
+    Some((
+        Pose2 {
+            theta: th,
+            translation: t.coords,
+        },
+        delta,
+    ))
+}
+
+fn contact_and_critical(
+    l: &[GrownEdge; 3],
+    w: &[Real; 3],
+    q: &[Point2; 3],
+    dir: &Vector2,
+) -> (Sinusoid, Sinusoid, Vec<CriticalCurve>) {
+    // World-frame normals N_i(θ) = R(θ) n_i with n_i in the polygon frame,
+    // so θ is absolute.
+    let (f0, g) = contact_curve(l, w, q, dir);
     let mut out = Vec::new();
     for i in 0..3 {
         for j in 0..3 {
@@ -580,6 +665,42 @@ mod tests {
                     assert!(s * s0 > 0.0, "δ {d} θ {th}: {c:?}");
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod equilibrium_tests {
+    use super::*;
+    use crate::grasp::immobilizable_triples;
+    use ics_core::rng::SplitMix64;
+    use ics_core::shapes::irregular_pentagon;
+
+    /// From robot positions alone, (5.4) recovers the pose that the grasp
+    /// was built at; the other root is the unreachable maximum.
+    #[test]
+    fn equilibrium_orientation_recovers_the_pose() {
+        let mut rng = SplitMix64::new(5);
+        let p = irregular_pentagon(100.0);
+        for g in immobilizable_triples(&p, 7.0) {
+            let pose = Pose2::new(
+                rng.uniform(-9.0, 9.0),
+                rng.uniform(-9.0, 9.0),
+                rng.uniform(-3.0, 3.0),
+            );
+            let g = g.at_pose(pose);
+            let out = -g.world_normal(0);
+            let dir = rotate(&out, rng.uniform(-0.7, 0.7));
+            let mut q = g.robots();
+            let open = rng.uniform(0.0, 15.0);
+            q[0] += dir * open;
+            let (f0, gg) = contact_curve(&g.lines, &g.weights, &q, &dir);
+            let roots = equilibrium_orientations(&f0, &gg);
+            assert_eq!(roots.iter().filter(|r| r.1).count(), 1, "{roots:?}");
+            let (found, delta) = immobilizing_pose(&g.lines, &g.weights, &q, dir).unwrap();
+            assert!(wrap_angle(found.theta - pose.theta).abs() < 1e-9);
+            assert!((found.translation - pose.translation).norm() < 1e-8);
+            assert!((delta + open).abs() < 1e-8);
         }
     }
 }
