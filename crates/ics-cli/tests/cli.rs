@@ -617,110 +617,34 @@ fn robots_grasp_json_is_consistent() {
 
 #[test]
 fn robots_reject_bad_input() {
+    let p = "robots plan triangle --robot-radius 31 --start 0,0,0";
     for (args, needle) in [
         (
-            vec![
-                "robots",
-                "grasp",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--edges",
-                "0,1",
-            ],
+            "robots grasp triangle --robot-radius 31 --edges 0,1".to_string(),
             "three edge",
         ),
         (
-            vec![
-                "robots",
-                "grasp",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--edges",
-                "0,1,5",
-            ],
+            "robots grasp triangle --robot-radius 31 --edges 0,1,5".into(),
             "edge 5",
         ),
+        ("robots grasp triangle --robot-radius -1".into(), "radius"),
+        ("robots grasp cube --robot-radius 1".into(), "cube"),
         (
-            vec!["robots", "grasp", "triangle", "--robot-radius", "-1"],
-            "radius",
-        ),
-        (
-            vec!["robots", "grasp", "cube", "--robot-radius", "1"],
-            "cube",
-        ),
-        (
-            vec![
-                "robots",
-                "grasp",
-                "no-such-file.json",
-                "--robot-radius",
-                "1",
-            ],
+            "robots grasp no-such-file.json --robot-radius 1".into(),
             "no-such-file.json",
         ),
         (
-            vec![
-                "robots",
-                "plan",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--start",
-                "0,0",
-                "--goal",
-                "1,1,1",
-            ],
+            "robots plan triangle --robot-radius 31 --start 0,0 --goal 1,1,1".into(),
             "--start",
         ),
+        (format!("{p} --goal 1,x,1"), "--goal"),
         (
-            vec![
-                "robots",
-                "plan",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--start",
-                "0,0,0",
-                "--goal",
-                "1,x,1",
-            ],
-            "--goal",
-        ),
-        (
-            vec![
-                "robots",
-                "plan",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--start",
-                "0,0,0",
-                "--goal",
-                "1,1,1",
-                "--obstacles",
-                "missing-obstacles.json",
-            ],
+            format!("{p} --goal 1,1,1 --obstacles missing-obstacles.json"),
             "missing-obstacles.json",
         ),
-        (
-            vec![
-                "robots",
-                "plan",
-                "triangle",
-                "--robot-radius",
-                "31",
-                "--start",
-                "0,0,0",
-                "--goal",
-                "1,1,1",
-                "--safety",
-                "1.5",
-            ],
-            "safety",
-        ),
+        (format!("{p} --goal 1,1,1 --safety 1.5"), "safety"),
     ] {
+        let args: Vec<&str> = args.split_whitespace().collect();
         let o = ics(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
         assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
