@@ -101,25 +101,21 @@ fn caged(
     )
 }
 
-#[test]
-fn every_step_keeps_the_cage() {
-    let tri = equilateral_triangle(125.0);
-    let start = Pose2::new(0.0, 0.0, 0.2);
-    let goal = Pose2::new(60.0, -30.0, 0.9);
-    let p = plan(&tri, 31.0, start, goal, &PlanOptions::default()).unwrap();
-    ends_at_goal(&p, &goal);
-    let cell = p.capabilities.roles[0].plan_delta / 30.0;
+/// Flood-fill every step of `p` at mid-step and at its end (true discs,
+/// over-approximated free space): the polygon stays caged.
+fn check_cage_along(p: &RobotPlan, poly: &ConvexPolygon, radius: Real) {
+    let cell = p
+        .capabilities
+        .roles
+        .iter()
+        .map(|r| r.plan_delta)
+        .fold(Real::INFINITY, Real::min)
+        / 30.0;
     // Robots before each step, and the pose the cage is known to contain.
     let mut q = p.robots_start;
-    let mut pose = start;
-    let r = caged(&tri, 31.0, &q, &pose, cell);
+    let mut pose = p.grasp.pose;
+    let r = caged(poly, radius, &q, &pose, cell);
     assert!(matches!(r, FloodResult::Bounded { .. }), "start: {r:?}");
-    // Negative control: the same check fails when robot 0 opens too far.
-    let a = &p.capabilities.roles[0].analysis;
-    let mut open = p.grasp.robots();
-    open[0] -= p.grasp.world_normal(0) * (3.0 * a.delta_star);
-    let r = caged(&tri, 31.0, &open, &start, cell);
-    assert!(matches!(r, FloodResult::Escaped { .. }), "control: {r:?}");
     for (k, s) in p.steps.iter().enumerate() {
         for u in [0.5, 1.0] {
             let mut qq = q;
@@ -130,7 +126,7 @@ fn every_step_keeps_the_cage() {
                 Motion::Arc { center, angle } => pose.rotated_about(&center, angle * u),
                 Motion::Line => s.pose_after.filter(|_| u == 1.0).unwrap_or(pose),
             };
-            let r = caged(&tri, 31.0, &qq, &seed, cell);
+            let r = caged(poly, radius, &qq, &seed, cell);
             assert!(
                 matches!(r, FloodResult::Bounded { .. }),
                 "step {k} at {u}: {r:?}"
@@ -144,6 +140,36 @@ fn every_step_keeps_the_cage() {
             pose = a;
         }
     }
+}
+
+#[test]
+fn every_step_keeps_the_cage() {
+    let tri = equilateral_triangle(125.0);
+    let start = Pose2::new(0.0, 0.0, 0.2);
+    let goal = Pose2::new(60.0, -30.0, 0.9);
+    let p = plan(&tri, 31.0, start, goal, &PlanOptions::default()).unwrap();
+    ends_at_goal(&p, &goal);
+    // Negative control: the same check fails when robot 0 opens too far.
+    let cell = p.capabilities.roles[0].plan_delta / 30.0;
+    let a = &p.capabilities.roles[0].analysis;
+    let mut open = p.grasp.robots();
+    open[0] -= p.grasp.world_normal(0) * (3.0 * a.delta_star);
+    let r = caged(&tri, 31.0, &open, &start, cell);
+    assert!(matches!(r, FloodResult::Escaped { .. }), "control: {r:?}");
+    check_cage_along(&p, &tri, 31.0);
+    // An irregular polygon, clockwise rotation, translation both ways.
+    let pent = irregular_pentagon(100.0);
+    let goal = Pose2::new(-40.0, 25.0, -0.7);
+    let p = plan(
+        &pent,
+        10.0,
+        Pose2::new(5.0, 5.0, 0.1),
+        goal,
+        &PlanOptions::default(),
+    )
+    .unwrap();
+    ends_at_goal(&p, &goal);
+    check_cage_along(&p, &pent, 10.0);
 }
 
 #[test]
@@ -210,5 +236,5 @@ fn obstacle_plan_is_collision_free() {
             }
         }
     }
-    println!("{} steps, {} iterations", p.steps.len(), p.iterations);
+    check_cage_along(&p, &tri, 31.0);
 }
