@@ -245,27 +245,63 @@ fn enclosed(a: &CageAnalysis, theta: Real, delta: Real) -> Option<bool> {
     Some(true)
 }
 
-/// Scan θ from θ0 outwards while T(θ) is non-empty; `true` when every
-/// scanned orientation is enclosed.
-fn scan_enclosed(a: &CageAnalysis, delta: Real, samples: usize) -> bool {
+/// The orientation range at δ found directly: step out from θ0 while
+/// T(θ) is non-empty, then bisect each end to machine precision.
+fn direct_range(a: &CageAnalysis, delta: Real) -> [Real; 2] {
     let th0 = a.theta0();
-    for sign in [1.0, -1.0] {
-        for k in 0..samples {
-            let th = th0 + sign * std::f64::consts::FRAC_PI_2 * k as Real / samples as Real;
-            match enclosed(a, th, delta) {
-                None => break,
-                Some(false) => return false,
-                Some(true) => {}
+    let mut ends = [th0, th0];
+    for (k, sign) in [-1.0, 1.0].into_iter().enumerate() {
+        let step = 1e-3;
+        let mut inside = th0;
+        let mut outside = None;
+        for i in 1..=1600 {
+            let th = th0 + sign * step * i as Real;
+            if enclosed(a, th, delta).is_none() {
+                outside = Some(th);
+                break;
             }
+            inside = th;
         }
+        if let Some(mut out) = outside {
+            let mut inn = inside;
+            for _ in 0..80 {
+                let mid = 0.5 * (inn + out);
+                if enclosed(a, mid, delta).is_some() {
+                    inn = mid;
+                } else {
+                    out = mid;
+                }
+            }
+            inside = inn;
+        }
+        ends[k] = inside;
     }
-    true
+    ends
+}
+
+/// `true` when every sampled orientation of the directly found range is
+/// enclosed: a uniform grid plus points clustered geometrically at both
+/// ends, where a crossing of the contact curve first shows.
+fn scan_enclosed(a: &CageAnalysis, delta: Real, samples: usize) -> bool {
+    let [lo, hi] = direct_range(a, delta);
+    let w = hi - lo;
+    let mut thetas: Vec<Real> = (0..=samples)
+        .map(|k| lo + w * k as Real / samples as Real)
+        .collect();
+    for k in 1..=14 {
+        let f = 10f64.powi(-k);
+        thetas.push(lo + w * f);
+        thetas.push(hi - w * f);
+    }
+    thetas
+        .iter()
+        .all(|&th| enclosed(a, th, delta) != Some(false))
 }
 
 use proptest::prelude::*;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: std::env::var("ICS_PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(32), rng_seed: proptest::test_runner::RngSeed::Fixed(5), .. ProptestConfig::default() })]
 
     /// δ* is where the directly computed enclosure first fails.
     #[test]
