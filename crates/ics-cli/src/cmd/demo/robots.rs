@@ -205,9 +205,16 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         ),
     )?;
     html.push_str("<h3>Rotation and translation</h3>\n");
-    html.push_str(&figure("robots/rotation-ccw.svg", "robot 0 closes (the grasp), parks in I, robot 2 turns about robot 1, robot 0 returns: the triangle turns counter-clockwise about robot 1"));
-    html.push_str(&figure("robots/rotation-cw.svg", "the clockwise rotation"));
-    html.push_str(&figure("robots/translation.svg", "a rotation about robot 1 followed by the opposite rotation about robot 2 translates the triangle"));
+    let (m, k, j) = arc_roles(&ccw, 0);
+    html.push_str(&figure("robots/rotation-ccw.svg", &format!("robot 0 closes (the grasp); robot {m} parks in its capture triangle, robot {k} turns about robot {j}, robot {m} closes again: the triangle turns counter-clockwise about robot {j}")));
+    let (m, k, j) = arc_roles(&cw, 0);
+    html.push_str(&figure(
+        "robots/rotation-cw.svg",
+        &format!("the clockwise rotation: robot {m} parks, robot {k} turns about robot {j}"),
+    ));
+    let (_, _, j1) = arc_roles(&tr, 0);
+    let (_, _, j2) = arc_roles(&tr, 1);
+    html.push_str(&figure("robots/translation.svg", &format!("a rotation about robot {j1} followed by the opposite rotation about robot {j2} translates the triangle")));
     // Start to goal, and among obstacles.
     let goal = Pose2::new(300.0, 100.0, 1.0);
     let t = Instant::now();
@@ -259,6 +266,28 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         html,
     });
     Ok(())
+}
+
+/// (parked robot, arc robot, pivot robot) of the `n`-th rotation of a plan.
+fn arc_roles(p: &ics_robots::RobotPlan, n: usize) -> (usize, usize, usize) {
+    let mut q = p.robots_start;
+    let mut seen = 0;
+    let mut parked = 0;
+    for s in &p.steps {
+        if let ics_robots::Motion::Arc { center, .. } = s.motion {
+            if seen == n {
+                let pivot = (0..3)
+                    .find(|&i| (q[i] - center).norm() < 1e-9)
+                    .unwrap_or(usize::MAX);
+                return (parked, s.robot, pivot);
+            }
+            seen += 1;
+        } else {
+            parked = s.robot;
+        }
+        q[s.robot] = s.to;
+    }
+    (usize::MAX, usize::MAX, usize::MAX)
 }
 
 fn round(x: f64) -> f64 {
