@@ -204,20 +204,10 @@ impl CageAnalysis {
     /// A pose strictly inside the cage at opening δ > 0: orientation θ0 and
     /// the centroid of the triangle T(θ0) of free translations.
     pub fn interior_pose(&self, delta: Real) -> Pose2 {
-        let g = &self.grasp;
-        let mut q = g.robots();
-        q[0] += self.direction * delta;
-        let th = g.pose.theta;
-        let n: Vec<Vector2> = (0..3).map(|i| rotate(&g.lines[i].normal, th)).collect();
-        let b: Vec<Real> = (0..3)
-            .map(|i| n[i].dot(&q[i].coords) - g.lines[i].offset)
-            .collect();
-        let mut c = Vector2::zeros();
-        for (i, j) in [(0, 1), (1, 2), (0, 2)] {
-            if let Some(p) = line_intersection(&n[i], b[i], &n[j], b[j]) {
-                c += p.coords / 3.0;
-            }
-        }
+        let th = self.theta0();
+        let c = free_triangle(&self.grasp.lines, &self.robots_at(delta), th)
+            .map(|v| (v[0].coords + v[1].coords + v[2].coords) / 3.0)
+            .unwrap_or(self.grasp.pose.translation);
         Pose2 {
             theta: th,
             translation: c,
@@ -226,6 +216,12 @@ impl CageAnalysis {
     /// Robot 0's position at opening δ.
     pub fn robot0_at(&self, delta: Real) -> Point2 {
         self.grasp.robots()[0] + self.direction * delta
+    }
+    /// The three robots with robot 0 opened by δ.
+    pub fn robots_at(&self, delta: Real) -> [Point2; 3] {
+        let mut q = self.grasp.robots();
+        q[0] += self.direction * delta;
+        q
     }
     /// The capture triangle I at opening δ (Lemma 1), `None` when the range
     /// is undefined.
@@ -271,6 +267,21 @@ fn range_at(f0: &Sinusoid, g: &Sinusoid, theta0: Real, delta: Real) -> Option<[R
 fn in_arc(theta: Real, r: &[Real; 2], tol: Real) -> bool {
     let x = r[0] + (theta - r[0]).rem_euclid(2.0 * PI);
     x <= r[1] + tol || (theta - r[0]).rem_euclid(2.0 * PI) > 2.0 * PI - tol
+}
+
+/// The vertices `L_0 ∩ L_1`, `L_1 ∩ L_2`, `L_0 ∩ L_2` of the triangle T(θ)
+/// of translations at which robot i (at `robots[i]`) touches the line of
+/// its grown edge with the polygon at orientation θ (§5.2.3). `None` when
+/// two lines are parallel. The triangle may be inverted (T(θ) empty).
+pub fn free_triangle(
+    lines: &[GrownEdge; 3],
+    robots: &[Point2; 3],
+    theta: Real,
+) -> Option<[Point2; 3]> {
+    let n = [0, 1, 2].map(|i| rotate(&lines[i].normal, theta));
+    let b = [0, 1, 2].map(|i| n[i].dot(&robots[i].coords) - lines[i].offset);
+    let v = |i: usize, j: usize| line_intersection(&n[i], b[i], &n[j], b[j]);
+    Some([v(0, 1)?, v(1, 2)?, v(0, 2)?])
 }
 
 fn line_intersection(n1: &Vector2, b1: Real, n2: &Vector2, b2: Real) -> Option<Point2> {
@@ -386,11 +397,7 @@ pub fn immobilizing_pose(
     let delta = -f0.eval(th) / g.eval(th);
     let mut q = *robots;
     q[0] += dir * delta;
-    let n: Vec<Vector2> = (0..3).map(|i| rotate(&lines[i].normal, th)).collect();
-    let b: Vec<Real> = (0..3)
-        .map(|i| n[i].dot(&q[i].coords) - lines[i].offset)
-        .collect();
-    let t = line_intersection(&n[0], b[0], &n[1], b[1])?;
+    let t = free_triangle(lines, &q, th)?[0];
     Some((
         Pose2 {
             theta: th,

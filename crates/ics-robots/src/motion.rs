@@ -22,7 +22,7 @@
 //! `(R(σφ) − I)(q_k − q_j)`, of length `2 L sin(φ/2)`, at angle φ/2 to the
 //! normal of `q_j q_k`.
 
-use crate::cage::{analyze_cage, CageAnalysis, CaptureTriangle};
+use crate::cage::{analyze_cage, free_triangle, CageAnalysis, CaptureTriangle};
 use crate::error::RobotsError;
 use crate::grasp::{rotate, rotate_about, Grasp, Pose2};
 use ics_core::math::{Point2, Real, Vector2};
@@ -170,8 +170,7 @@ fn cage_displacement(a: &CageAnalysis, delta: Real) -> Real {
     let Some(r) = a.range_at(delta) else {
         return Real::INFINITY;
     };
-    let mut q = g.robots();
-    q[0] += a.direction * delta;
+    let q = a.robots_at(delta);
     let reach = g
         .polygon
         .vertices()
@@ -183,20 +182,8 @@ fn cage_displacement(a: &CageAnalysis, delta: Real) -> Real {
     let n = 64;
     for k in 0..=n {
         let th = r[0] + (r[1] - r[0]) * k as Real / n as Real;
-        let nn: Vec<Vector2> = (0..3).map(|i| rotate(&g.lines[i].normal, th)).collect();
-        let bb: Vec<Real> = (0..3)
-            .map(|i| nn[i].dot(&q[i].coords) - g.lines[i].offset)
-            .collect();
-        for (i, j) in [(0, 1), (1, 2), (0, 2)] {
-            let det = nn[i].x * nn[j].y - nn[i].y * nn[j].x;
-            if det.abs() < 1e-14 {
-                continue;
-            }
-            let t = Vector2::new(
-                (bb[i] * nn[j].y - bb[j] * nn[i].y) / det,
-                (nn[i].x * bb[j] - nn[j].x * bb[i]) / det,
-            );
-            worst = worst.max((t - t0).norm() + (th - g.pose.theta).abs() * reach);
+        for t in free_triangle(&g.lines, &q, th).into_iter().flatten() {
+            worst = worst.max((t.coords - t0).norm() + (th - g.pose.theta).abs() * reach);
         }
     }
     1.1 * worst

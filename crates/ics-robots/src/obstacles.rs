@@ -4,43 +4,13 @@
 
 use crate::grasp::{rotate_about, Pose2};
 use crate::motion::{Motion, Step};
-use ics_core::geometry::segment_segment_distance2;
 use ics_core::geometry::ConvexPolygon;
+use ics_core::geometry::{polygon_polygon_distance_range2, segment_segment_distance2};
 use ics_core::math::{Point2, Real};
-
-/// Whether two convex polygons (vertex lists, CCW) overlap (separating axis test).
-pub fn convex_overlap(a: &[Point2], b: &[Point2]) -> bool {
-    for (p, q) in [(a, b), (b, a)] {
-        let n = p.len();
-        for k in 0..n {
-            let e = p[(k + 1) % n] - p[k];
-            let normal = ics_core::math::Vector2::new(e.y, -e.x); // outward for CCW
-            let off = normal.dot(&p[k].coords);
-            if q.iter().all(|v| normal.dot(&v.coords) > off) {
-                return false;
-            }
-        }
-    }
-    true
-}
 
 /// Distance between two convex polygons (0 when they overlap).
 pub fn convex_distance(a: &[Point2], b: &[Point2]) -> Real {
-    if convex_overlap(a, b) {
-        return 0.0;
-    }
-    let mut d = Real::INFINITY;
-    for i in 0..a.len() {
-        for j in 0..b.len() {
-            d = d.min(segment_segment_distance2(
-                &a[i],
-                &a[(i + 1) % a.len()],
-                &b[j],
-                &b[(j + 1) % b.len()],
-            ));
-        }
-    }
-    d
+    polygon_polygon_distance_range2(a, b).min
 }
 
 /// Distance from a segment to a convex polygon (0 when they meet).
@@ -95,12 +65,21 @@ impl Scene {
             }
         }
     }
-    /// Distance from `polygon` at `pose` to the nearest obstacle.
-    pub fn footprint_distance(&self, polygon: &ConvexPolygon, pose: &Pose2) -> Real {
+    /// Distance from `polygon` at `pose` to each obstacle.
+    pub fn footprint_distances<'a>(
+        &'a self,
+        polygon: &ConvexPolygon,
+        pose: &Pose2,
+    ) -> impl Iterator<Item = (&'a ConvexPolygon, Real)> + 'a {
         let v: Vec<Point2> = polygon.vertices().iter().map(|p| pose.apply(p)).collect();
         self.obstacles
             .iter()
-            .map(|o| convex_distance(&v, o.vertices()))
+            .map(move |o| (o, convex_distance(&v, o.vertices())))
+    }
+    /// Distance from `polygon` at `pose` to the nearest obstacle.
+    pub fn footprint_distance(&self, polygon: &ConvexPolygon, pose: &Pose2) -> Real {
+        self.footprint_distances(polygon, pose)
+            .map(|(_, d)| d)
             .fold(Real::INFINITY, Real::min)
     }
     /// Whether `polygon` at `pose`, dilated by `rho`, is `margin` clear.

@@ -7,7 +7,7 @@ use crate::grasp::{immobilizable_triples, immobilizing_grasp, rotate, Grasp, Pos
 use crate::motion::{capabilities, Capabilities, Motion, Step};
 use crate::obstacles::Scene;
 use ics_core::geometry::ConvexPolygon;
-use ics_core::math::{wrap_angle, Point2, Real, Vector2};
+use ics_core::math::{perp, wrap_angle, Point2, Real, Vector2};
 use serde::{Deserialize, Serialize};
 
 /// Planner settings.
@@ -112,7 +112,6 @@ fn solve_pair(
     let q = caps.robots_at(pose);
     let w = |m: usize| q[(m + 2) % 3] - q[(m + 1) % 3];
     let (wa, wb) = (w(a), w(b));
-    let perp = |v: Vector2| Vector2::new(-v.y, v.x);
     let solve2 = |c1: Vector2, c2: Vector2, r: Vector2| -> Option<[Real; 2]> {
         let det = c1.x * c2.y - c1.y * c2.x;
         if det.abs() < 1e-14 * (c1.norm() * c2.norm()).max(1e-300) {
@@ -123,14 +122,14 @@ fn solve_pair(
             (c1.x * r.y - c1.y * r.x) / det,
         ])
     };
-    let mut x = solve2(perp(wa), perp(wb), *target)?;
+    let mut x = solve2(perp(&wa), perp(&wb), *target)?;
     let scale = target.norm().max(wa.norm()).max(1e-300);
     for _ in 0..50 {
         let f = rotate(&wa, x[0]) - wa + rotate(&wb, x[1]) - wb - target;
         if f.norm() < 1e-14 * scale {
             break;
         }
-        let d = solve2(rotate(&perp(wa), x[0]), rotate(&perp(wb), x[1]), -f)?;
+        let d = solve2(rotate(&perp(&wa), x[0]), rotate(&perp(&wb), x[1]), -f)?;
         x = [x[0] + d[0], x[1] + d[1]];
         if !x.iter().all(|v| v.is_finite() && v.abs() < 3.0) {
             return None;
@@ -289,8 +288,8 @@ fn potential_direction(
     } else {
         Vector2::zeros()
     };
-    for o in &scene.obstacles {
-        let d = scene_distance(o, poly, pose).max(1e-6);
+    for (o, d) in scene.footprint_distances(poly, pose) {
+        let d = d.max(1e-6);
         if d < influence {
             // Push away from the obstacle's nearest vertex-or-edge point to x.
             let c = nearest_point(o, &Point2::from(x));
@@ -302,13 +301,6 @@ fn potential_direction(
         }
     }
     f
-}
-
-fn scene_distance(o: &ConvexPolygon, poly: &ConvexPolygon, pose: &Pose2) -> Real {
-    Scene {
-        obstacles: vec![o.clone()],
-    }
-    .footprint_distance(poly, pose)
 }
 
 fn nearest_point(o: &ConvexPolygon, p: &Point2) -> Point2 {

@@ -30,9 +30,7 @@ fn params(a: &CageAnalysis, cells: Real) -> FloodParams {
 }
 
 fn robots_at(a: &CageAnalysis, delta: Real) -> [Point2; 3] {
-    let mut q = a.grasp.robots();
-    q[0] = a.robot0_at(delta);
-    q
+    a.robots_at(delta)
 }
 
 /// Bounded below δ* (model and true geometry, over-approximated free

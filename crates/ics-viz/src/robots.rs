@@ -87,26 +87,10 @@ pub fn grasp_svg(a: &CageAnalysis, title: &str) -> String {
 /// The pose at orientation θ where T(θ) is a single point with robot 0 at
 /// δ* (the polygon touching all three robots), if the lines meet.
 fn extreme_pose(a: &CageAnalysis, th: Real) -> Option<Pose2> {
-    let g = &a.grasp;
-    let mut q = g.robots();
-    q[0] = a.robot0_at(a.delta_star);
-    let n: Vec<_> = (0..3)
-        .map(|i| ics_robots::grasp::rotate(&g.lines[i].normal, th))
-        .collect();
-    let b: Vec<Real> = (0..3)
-        .map(|i| n[i].dot(&q[i].coords) - g.lines[i].offset)
-        .collect();
-    let det = n[0].x * n[1].y - n[0].y * n[1].x;
-    if det.abs() < 1e-12 {
-        return None;
-    }
-    let t = ics_core::math::Vector2::new(
-        (b[0] * n[1].y - b[1] * n[0].y) / det,
-        (n[0].x * b[1] - n[1].x * b[0]) / det,
-    );
+    let v = ics_robots::cage::free_triangle(&a.grasp.lines, &a.robots_at(a.delta_star), th)?;
     Some(Pose2 {
         theta: th,
-        translation: t,
+        translation: v[0].coords,
     })
 }
 

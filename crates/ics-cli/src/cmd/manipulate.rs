@@ -53,18 +53,8 @@ fn parse_pose(s: &str, what: &str) -> anyhow::Result<Pose> {
             Err(_) => bad_input!("--{what}: '{s}' is not node:ID with an integer ID"),
         };
     }
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        bad_input!("--{what}: expected x,y,θ or node:ID, got '{s}'");
-    }
-    let mut v = [0.0; 3];
-    for (k, p) in parts.iter().enumerate() {
-        v[k] = match p.parse::<Real>() {
-            Ok(x) if x.is_finite() => x,
-            _ => bad_input!("--{what}: '{p}' is not a number"),
-        };
-    }
-    Ok(Pose::Config(v[0], v[1], v[2]))
+    let [x, y, th] = crate::cmd::parse_reals::<3>(s, what, "x,y,θ or node:ID")?;
+    Ok(Pose::Config(x, y, th))
 }
 
 /// δ* and the orientation range of every grasp (`None` when not found).

@@ -111,18 +111,8 @@ fn parse_edges(s: &str) -> anyhow::Result<[usize; 3]> {
 }
 
 fn parse_pose(s: &str, what: &str) -> anyhow::Result<Pose2> {
-    let v: Vec<&str> = s.split(',').map(str::trim).collect();
-    if v.len() != 3 {
-        bad_input!("--{what}: expected x,y,θ, got '{s}'");
-    }
-    let mut x = [0.0; 3];
-    for (k, p) in v.iter().enumerate() {
-        x[k] = match p.parse::<Real>() {
-            Ok(f) if f.is_finite() => f,
-            _ => bad_input!("--{what}: '{p}' is not a number"),
-        };
-    }
-    Ok(Pose2::new(x[0], x[1], x[2]))
+    let [x, y, th] = crate::cmd::parse_reals::<3>(s, what, "x,y,θ")?;
+    Ok(Pose2::new(x, y, th))
 }
 
 fn check_radius(r: Real) -> anyhow::Result<()> {

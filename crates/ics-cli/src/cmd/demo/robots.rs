@@ -44,11 +44,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         polygon: tri.clone(),
         radius,
     };
-    let at = |d: f64| {
-        let mut q = a.grasp.robots();
-        q[0] = a.robot0_at(d);
-        q
-    };
+    let at = |d: f64| a.robots_at(d);
     let t = Instant::now();
     let below_model = flood_fill(
         &model,
