@@ -14,6 +14,9 @@
 //! * [`lp`]: small linear programs and polytope projection (§3.4.1).
 //! * [`roots`]: univariate polynomials and trigonometric equations.
 //! * [`homotopy`]: total-degree homotopy continuation for square systems.
+//! * [`pose`]: [`Pose2`](math::Pose2) and [`Pose3`](math::Pose3), the one
+//!   rigid-motion type per dimension.
+//! * [`output`]: the one JSON writer (12 significant digits) of every result.
 //! * [`mobility`]: equilibrium, closure, second-order immobility (§2.3, §3.3).
 //!
 //! ```
@@ -29,11 +32,14 @@ pub mod lattice;
 pub mod lp;
 pub mod math;
 pub mod mobility;
+pub mod output;
+pub mod pose;
 pub mod pruning;
 pub mod rng;
 pub mod roots;
 pub mod shapes;
 pub mod tolerances;
+pub mod wire;
 
 pub use error::GeometryError;
 pub use math::{Real, Twist2, Twist3, Wrench2, Wrench3};

@@ -7,6 +7,8 @@
 use nalgebra as na;
 use serde::{Deserialize, Serialize};
 
+pub use crate::pose::{rotate2, Pose2, Pose3};
+
 /// The scalar type used everywhere.
 pub type Real = f64;
 /// A point in the plane.

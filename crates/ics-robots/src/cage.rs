@@ -29,7 +29,8 @@
 //! `(p_s q_c − p_c q_s) + p_0 (q_c sin θ − q_s cos θ) = 0`).
 
 use crate::error::RobotsError;
-use crate::grasp::{rotate, Grasp, GrownEdge, Pose2};
+use crate::grasp::{rotate, Grasp, GrownEdge};
+use ics_core::math::Pose2;
 use ics_core::math::{cross2, wrap_angle, Point2, Real, Vector2};
 use ics_core::roots::{solve_cos_sin, TrigQuadratic};
 use serde::{Deserialize, Serialize};
@@ -373,7 +374,8 @@ pub fn equilibrium_orientations(f0: &Sinusoid, g: &Sinusoid) -> Vec<(Real, bool)
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
 /// use ics_robots::cage::immobilizing_pose;
-/// use ics_robots::{immobilizing_grasp, Pose2};
+/// use ics_robots::immobilizing_grasp;
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::new(5.0, 2.0, 0.7)).unwrap();
 /// let mut q = g.robots();
@@ -463,7 +465,8 @@ fn contact_and_critical(
 ///
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
-/// use ics_robots::{analyze_cage, immobilizing_grasp, Pose2};
+/// use ics_robots::{analyze_cage, immobilizing_grasp};
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::identity()).unwrap();
 /// let out = -g.world_normal(0); // robot 0 pushes straight in

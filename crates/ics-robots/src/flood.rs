@@ -10,8 +10,9 @@
 //! free component is bounded); [`FloodMode::Definite`] keeps only cells
 //! entirely free (an under-approximation: an escape it finds is real).
 
-use crate::grasp::{GrownEdge, Pose2};
+use crate::grasp::GrownEdge;
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real, Vector2};
 use std::collections::{BinaryHeap, HashSet};
 
@@ -99,7 +100,8 @@ pub enum FloodResult {
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
 /// use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
-/// use ics_robots::{immobilizing_grasp, Pose2};
+/// use ics_robots::immobilizing_grasp;
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::identity()).unwrap();
 /// let mut q = g.robots();

@@ -13,74 +13,12 @@
 use crate::error::RobotsError;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::lp::{Cmp, LinearProgram};
-use ics_core::math::{cross2, Iso2, Point2, Real, Rot2, Vector2};
+use ics_core::math::{cross2, rotate2, Point2, Pose2, Real, Vector2};
 use serde::{Deserialize, Serialize};
 
-/// A planar pose `(θ, t)`: a point `p` of the polygon frame is at
-/// `R(θ) p + t` in the world.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Pose2 {
-    /// Orientation (radians, counter-clockwise).
-    pub theta: Real,
-    /// Translation.
-    pub translation: Vector2,
-}
-
-impl Pose2 {
-    /// The pose `(θ, (x, y))`.
-    pub fn new(x: Real, y: Real, theta: Real) -> Self {
-        Pose2 {
-            theta,
-            translation: Vector2::new(x, y),
-        }
-    }
-    /// The identity pose.
-    pub fn identity() -> Self {
-        Pose2::new(0.0, 0.0, 0.0)
-    }
-    /// A polygon-frame point in the world.
-    ///
-    /// ```
-    /// use ics_robots::Pose2;
-    /// use ics_core::math::Point2;
-    /// let p = Pose2::new(1.0, 0.0, std::f64::consts::FRAC_PI_2).apply(&Point2::new(1.0, 0.0));
-    /// assert!((p - Point2::new(1.0, 1.0)).norm() < 1e-12);
-    /// ```
-    pub fn apply(&self, p: &Point2) -> Point2 {
-        Point2::from(rotate(&p.coords, self.theta) + self.translation)
-    }
-    /// A world point in the polygon frame.
-    pub fn inverse_apply(&self, q: &Point2) -> Point2 {
-        Point2::from(rotate(&(q.coords - self.translation), -self.theta))
-    }
-    /// A polygon-frame vector in the world.
-    pub fn apply_vector(&self, v: &Vector2) -> Vector2 {
-        rotate(v, self.theta)
-    }
-    /// The pose after rotating the whole scene by `angle` about `center`.
-    pub fn rotated_about(&self, center: &Point2, angle: Real) -> Pose2 {
-        Pose2 {
-            theta: self.theta + angle,
-            translation: rotate(&(self.translation - center.coords), angle) + center.coords,
-        }
-    }
-    /// The pose translated by `v`.
-    pub fn translated(&self, v: &Vector2) -> Pose2 {
-        Pose2 {
-            theta: self.theta,
-            translation: self.translation + v,
-        }
-    }
-    /// As an nalgebra isometry.
-    pub fn iso(&self) -> Iso2 {
-        Iso2::from_parts(self.translation.into(), Rot2::new(self.theta))
-    }
-}
-
-/// `v` rotated by `angle`.
+/// `v` rotated by `angle` (the core's [`rotate2`]).
 pub fn rotate(v: &Vector2, angle: Real) -> Vector2 {
-    let (s, c) = angle.sin_cos();
-    Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+    rotate2(v, angle)
 }
 
 /// `p` rotated by `angle` about `center`.
@@ -218,7 +156,8 @@ pub fn equilibrium_weights(n: &[Vector2; 3]) -> Option<[Real; 3]> {
 ///
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
-/// use ics_robots::{immobilizing_grasp, Pose2};
+/// use ics_robots::immobilizing_grasp;
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::identity()).unwrap();
 /// // The concurrency point is the centre, each contact at its edge's middle.

@@ -25,6 +25,6 @@ pub mod planner;
 
 pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, CaptureTriangle};
 pub use error::RobotsError;
-pub use grasp::{immobilizing_grasp, Grasp, Pose2};
+pub use grasp::{immobilizing_grasp, Grasp};
 pub use motion::{Motion, Step};
 pub use planner::{plan, PlanOptions, RobotPlan};

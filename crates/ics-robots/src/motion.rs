@@ -24,7 +24,8 @@
 
 use crate::cage::{analyze_cage, free_triangle, CageAnalysis, CaptureTriangle};
 use crate::error::RobotsError;
-use crate::grasp::{rotate, rotate_about, Grasp, Pose2};
+use crate::grasp::{rotate, rotate_about, Grasp};
+use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real, Vector2};
 use ics_core::roots::solve_cos_sin;
 use serde::{Deserialize, Serialize};

@@ -2,10 +2,11 @@
 //! discs along lines and arcs, and the polygon's footprint dilated by how
 //! far it may move inside its cage.
 
-use crate::grasp::{rotate_about, Pose2};
+use crate::grasp::rotate_about;
 use crate::motion::{Motion, Step};
 use ics_core::geometry::ConvexPolygon;
 use ics_core::geometry::{polygon_polygon_distance_range2, segment_segment_distance2};
+use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real};
 
 /// Distance between two convex polygons (0 when they overlap).

@@ -3,10 +3,11 @@
 //! chains collision-checked local plans.
 
 use crate::error::RobotsError;
-use crate::grasp::{immobilizable_triples, immobilizing_grasp, rotate, Grasp, Pose2};
+use crate::grasp::{immobilizable_triples, immobilizing_grasp, rotate, Grasp};
 use crate::motion::{capabilities, Capabilities, Motion, Step};
 use crate::obstacles::Scene;
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{perp, wrap_angle, Point2, Real, Vector2};
 use serde::{Deserialize, Serialize};
 
@@ -328,7 +329,8 @@ fn nearest_point(o: &ConvexPolygon, p: &Point2) -> Point2 {
 ///
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
-/// use ics_robots::{plan, PlanOptions, Pose2};
+/// use ics_robots::{plan, PlanOptions};
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let p = plan(&tri, 31.0, Pose2::new(0.0, 0.0, 0.0), Pose2::new(100.0, 50.0, 1.0), &PlanOptions::default()).unwrap();
 /// let f = p.final_pose;

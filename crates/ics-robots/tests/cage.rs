@@ -2,15 +2,14 @@
 //! force: a flood fill of the discretized (x, y, θ) free space.
 
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real};
 use ics_core::rng::SplitMix64;
 use ics_core::shapes::{equilateral_triangle, irregular_pentagon, irregular_quadrilateral};
 use ics_core::Tolerances;
 use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
 use ics_robots::grasp::{immobilizable_triples, rotate};
-use ics_robots::{
-    analyze_cage, analyze_cage_with, immobilizing_grasp, CageAnalysis, CageOptions, Pose2,
-};
+use ics_robots::{analyze_cage, analyze_cage_with, immobilizing_grasp, CageAnalysis, CageOptions};
 
 fn params(a: &CageAnalysis, cells: Real) -> FloodParams {
     let arm = a

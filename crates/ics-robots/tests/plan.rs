@@ -2,11 +2,12 @@
 //! flood fill), and among obstacles every sweep is collision-free.
 
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{wrap_angle, Point2, Real};
 use ics_core::shapes::{equilateral_triangle, irregular_pentagon};
 use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
 use ics_robots::motion::Motion;
-use ics_robots::{plan, PlanOptions, Pose2, RobotPlan};
+use ics_robots::{plan, PlanOptions, RobotPlan};
 
 /// Replays the steps: continuity, arcs, and the poses they report.
 fn replay(p: &RobotPlan) -> Vec<(usize, [Point2; 3], Pose2)> {

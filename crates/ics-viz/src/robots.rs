@@ -4,9 +4,10 @@
 
 use crate::{Bounds, Plot, Series, Style, Svg, PALETTE};
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real};
 use ics_robots::motion::Motion;
-use ics_robots::{CageAnalysis, Pose2, RobotPlan};
+use ics_robots::{CageAnalysis, RobotPlan};
 
 fn placed(poly: &ConvexPolygon, pose: &Pose2) -> Vec<Point2> {
     poly.vertices().iter().map(|v| pose.apply(v)).collect()
@@ -18,7 +19,8 @@ fn placed(poly: &ConvexPolygon, pose: &Pose2) -> Vec<Point2> {
 ///
 /// ```
 /// use ics_core::shapes::equilateral_triangle;
-/// use ics_robots::{analyze_cage, immobilizing_grasp, Pose2};
+/// use ics_robots::{analyze_cage, immobilizing_grasp};
+/// use ics_core::math::Pose2;
 /// let tri = equilateral_triangle(125.0);
 /// let g = immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::identity()).unwrap();
 /// let a = analyze_cage(&g, -g.world_normal(0)).unwrap();

@@ -6,10 +6,11 @@ use crate::error::InputError;
 use crate::json::{num, p2, polygon as polygon_json, v2};
 use clap::{Args, Subcommand};
 use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Pose2;
 use ics_core::math::{unit2, Real};
 use ics_robots::motion::{grasp_execution, Motion, Step};
 use ics_robots::{
-    analyze_cage, immobilizing_grasp, CageAnalysis, PlanOptions, Pose2, RobotPlan, RobotsError,
+    analyze_cage, immobilizing_grasp, CageAnalysis, PlanOptions, RobotPlan, RobotsError,
 };
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};

@@ -2,9 +2,10 @@
 
 use crate::cmd::robots::{analyze, grasp_json, plan_json};
 use crate::report::{figure, table, Report, Section};
+use ics_core::math::Pose2;
 use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
 use ics_robots::grasp::immobilizable_triples;
-use ics_robots::{analyze_cage, plan, PlanOptions, Pose2};
+use ics_robots::{analyze_cage, plan, PlanOptions};
 use std::time::Instant;
 
 const OBSTACLES: &[u8] = include_bytes!("../../../../../data/parts/obstacles.json");

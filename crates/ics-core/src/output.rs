@@ -1,0 +1,344 @@
+//! The one JSON writer of every result (docs/json.md, "Conventions").
+//!
+//! Every command's result is a serde type; it is written here, and only
+//! here, with each `f64` rounded to 12 significant digits ([`round12`]) and
+//! non-finite values written as `null`. The pretty form keeps arrays of
+//! scalars (points, cells, matrix rows) on one line; [`to_line`] writes one
+//! compact line (JSON Lines).
+//!
+//! ```
+//! #[derive(serde::Serialize)]
+//! struct R { x: f64, p: [f64; 2], v: Vec<[f64; 2]> }
+//! let r = R { x: 0.1 + 0.2, p: [1.0, 2.0 / 3.0], v: vec![[1e-20, f64::NAN]] };
+//! assert_eq!(ics_core::output::to_line(&r).unwrap(),
+//!            r#"{"x":0.3,"p":[1.0,0.666666666667],"v":[[1e-20,null]]}"#);
+//! assert_eq!(ics_core::output::to_string_pretty(&r).unwrap(),
+//!            "{\n  \"x\": 0.3,\n  \"p\": [1.0, 0.666666666667],\n  \"v\": [\n    [1e-20, null]\n  ]\n}");
+//! ```
+
+use crate::math::Real;
+use schemars::JsonSchema;
+use serde::Serialize;
+use serde_json::ser::{CompactFormatter, Formatter};
+use std::io::{self, Write};
+
+/// The version of the documented output shapes; every result carries it as
+/// `schema_version` (docs/json.md).
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// `x` rounded to 12 significant digits (exact decimal, so the shortest
+/// representation prints at most 12 digits); `-0` becomes `0`.
+///
+/// ```
+/// use ics_core::output::round12;
+/// assert_eq!(round12(0.1 + 0.2), 0.3);
+/// assert_eq!(round12(3.646844160107985e-14), 3.64684416011e-14);
+/// assert_eq!(round12(123456789012345.0), 123456789012000.0);
+/// assert_eq!(round12(-0.0).to_bits(), 0.0f64.to_bits());
+/// ```
+pub fn round12(x: Real) -> Real {
+    if x == 0.0 || !x.is_finite() {
+        return if x == 0.0 { 0.0 } else { x };
+    }
+    let e = x.abs().log10().floor() as i32;
+    let digits = 11 - e;
+    let r = if (0..=22).contains(&digits) {
+        let p = 10f64.powi(digits);
+        (x * p).round() / p
+    } else if (-22..0).contains(&digits) {
+        let p = 10f64.powi(-digits);
+        (x / p).round() * p
+    } else {
+        // Tiny or huge: let the formatter do the decimal rounding.
+        format!("{x:.11e}").parse().unwrap_or(x)
+    };
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// A result document: `{"schema_version", "command", ...the result's keys}`.
+///
+/// ```
+/// #[derive(serde::Serialize, schemars::JsonSchema)]
+/// struct R { answer: u32 }
+/// let d = ics_core::output::Document::new("demo", &R { answer: 42 });
+/// assert_eq!(ics_core::output::to_line(&d).unwrap(),
+///            r#"{"schema_version":1,"command":"demo","answer":42}"#);
+/// ```
+#[derive(Serialize, JsonSchema)]
+pub struct Document<'a, T: Serialize> {
+    /// [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// The subcommand that produced the document, e.g. `"grasp"` or
+    /// `"robots plan"`.
+    pub command: &'a str,
+    /// The result.
+    #[serde(flatten)]
+    pub result: &'a T,
+}
+
+impl<'a, T: Serialize> Document<'a, T> {
+    /// Wrap a result for the command `command`.
+    pub fn new(command: &'a str, result: &'a T) -> Self {
+        Document {
+            schema_version: SCHEMA_VERSION,
+            command,
+            result,
+        }
+    }
+}
+
+/// Write `value` as pretty JSON (two-space indent, scalar arrays inline).
+pub fn to_writer_pretty<W: Write, T: Serialize + ?Sized>(w: W, value: &T) -> io::Result<()> {
+    let mut ser = serde_json::Serializer::with_formatter(w, PrettyRounding::default());
+    value.serialize(&mut ser).map_err(io::Error::from)
+}
+
+/// Write `value` as one compact line (no trailing newline).
+pub fn to_writer_line<W: Write, T: Serialize + ?Sized>(w: W, value: &T) -> io::Result<()> {
+    let mut ser = serde_json::Serializer::with_formatter(w, CompactRounding);
+    value.serialize(&mut ser).map_err(io::Error::from)
+}
+
+/// `value` as pretty JSON.
+pub fn to_string_pretty<T: Serialize + ?Sized>(value: &T) -> io::Result<String> {
+    let mut buf = Vec::new();
+    to_writer_pretty(&mut buf, value)?;
+    Ok(String::from_utf8(buf).expect("serde_json writes UTF-8"))
+}
+
+/// `value` as one compact line (no trailing newline).
+pub fn to_line<T: Serialize + ?Sized>(value: &T) -> io::Result<String> {
+    let mut buf = Vec::new();
+    to_writer_line(&mut buf, value)?;
+    Ok(String::from_utf8(buf).expect("serde_json writes UTF-8"))
+}
+
+/// `value` as a `serde_json::Value`, rounded like the writers (for tests and
+/// programs that post-process a result in memory).
+pub fn to_value<T: Serialize + ?Sized>(value: &T) -> io::Result<serde_json::Value> {
+    serde_json::from_str(&to_line(value)?).map_err(io::Error::from)
+}
+
+/// Compact JSON with rounded floats.
+struct CompactRounding;
+
+impl Formatter for CompactRounding {
+    fn write_f64<W: ?Sized + Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
+        CompactFormatter.write_f64(w, round12(value))
+    }
+    fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
+        CompactFormatter.write_f64(w, round12(value as f64))
+    }
+}
+
+/// One open array or object.
+#[derive(Clone, Copy)]
+struct Frame {
+    /// Elements written so far.
+    any: bool,
+    /// An array whose first element is a scalar: written on one line.
+    inline: bool,
+}
+
+/// Pretty JSON with rounded floats; an array is written on one line when its
+/// first element is a scalar. The separator before an array element is
+/// written lazily, once the element's kind is known.
+#[derive(Default)]
+struct PrettyRounding {
+    stack: Vec<Frame>,
+    /// `Some(first)`: an array element has begun and nothing is written yet.
+    pending: Option<bool>,
+}
+
+impl PrettyRounding {
+    fn indent<W: ?Sized + Write>(&self, w: &mut W) -> io::Result<()> {
+        for _ in 0..self.stack.len() {
+            w.write_all(b"  ")?;
+        }
+        Ok(())
+    }
+    /// Write the separator of a pending array element of the given kind.
+    fn element<W: ?Sized + Write>(&mut self, w: &mut W, scalar: bool) -> io::Result<()> {
+        let Some(first) = self.pending.take() else {
+            return Ok(());
+        };
+        let top = self.stack.last_mut().expect("an open array");
+        top.any = true;
+        if first {
+            top.inline = scalar;
+        } else if top.inline {
+            return w.write_all(b", ");
+        } else {
+            w.write_all(b",")?;
+        }
+        if !top.inline {
+            w.write_all(b"\n")?;
+            self.indent(w)?;
+        }
+        Ok(())
+    }
+}
+
+macro_rules! scalar {
+    ($name:ident, $t:ty) => {
+        fn $name<W: ?Sized + Write>(&mut self, w: &mut W, value: $t) -> io::Result<()> {
+            self.element(w, true)?;
+            CompactFormatter.$name(w, value)
+        }
+    };
+}
+
+impl Formatter for PrettyRounding {
+    fn write_null<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.element(w, true)?;
+        w.write_all(b"null")
+    }
+    scalar!(write_bool, bool);
+    scalar!(write_i8, i8);
+    scalar!(write_i16, i16);
+    scalar!(write_i32, i32);
+    scalar!(write_i64, i64);
+    scalar!(write_i128, i128);
+    scalar!(write_u8, u8);
+    scalar!(write_u16, u16);
+    scalar!(write_u32, u32);
+    scalar!(write_u64, u64);
+    scalar!(write_u128, u128);
+    fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
+        self.element(w, true)?;
+        CompactFormatter.write_f64(w, round12(value as f64))
+    }
+    fn write_f64<W: ?Sized + Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
+        self.element(w, true)?;
+        CompactFormatter.write_f64(w, round12(value))
+    }
+    fn write_number_str<W: ?Sized + Write>(&mut self, w: &mut W, value: &str) -> io::Result<()> {
+        self.element(w, true)?;
+        w.write_all(value.as_bytes())
+    }
+    fn begin_string<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.element(w, true)?;
+        w.write_all(b"\"")
+    }
+    fn write_raw_fragment<W: ?Sized + Write>(&mut self, w: &mut W, f: &str) -> io::Result<()> {
+        self.element(w, true)?;
+        w.write_all(f.as_bytes())
+    }
+    fn begin_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.element(w, false)?;
+        self.stack.push(Frame {
+            any: false,
+            inline: false,
+        });
+        w.write_all(b"[")
+    }
+    fn end_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        let f = self.stack.pop().expect("an open array");
+        if f.any && !f.inline {
+            w.write_all(b"\n")?;
+            self.indent(w)?;
+        }
+        w.write_all(b"]")
+    }
+    fn begin_array_value<W: ?Sized + Write>(&mut self, _w: &mut W, first: bool) -> io::Result<()> {
+        self.pending = Some(first);
+        Ok(())
+    }
+    fn end_array_value<W: ?Sized + Write>(&mut self, _w: &mut W) -> io::Result<()> {
+        Ok(())
+    }
+    fn begin_object<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.element(w, false)?;
+        self.stack.push(Frame {
+            any: false,
+            inline: false,
+        });
+        w.write_all(b"{")
+    }
+    fn end_object<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        let f = self.stack.pop().expect("an open object");
+        if f.any {
+            w.write_all(b"\n")?;
+            self.indent(w)?;
+        }
+        w.write_all(b"}")
+    }
+    fn begin_object_key<W: ?Sized + Write>(&mut self, w: &mut W, first: bool) -> io::Result<()> {
+        let top = self.stack.last_mut().expect("an open object");
+        top.any = true;
+        w.write_all(if first { b"\n" } else { b",\n" })?;
+        self.indent(w)
+    }
+    fn end_object_key<W: ?Sized + Write>(&mut self, _w: &mut W) -> io::Result<()> {
+        Ok(())
+    }
+    fn begin_object_value<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        w.write_all(b": ")
+    }
+    fn end_object_value<W: ?Sized + Write>(&mut self, _w: &mut W) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn pretty_output_parses_back_to_the_rounded_value() {
+        let v = json!({
+            "a": [], "b": {}, "c": [[1, 2], [3.25, 4]], "d": [{"x": 1.0/3.0}, {"y": [true, null, "s\"q"]}],
+            "e": "text", "f": [[], [[]]], "g": -0.0, "h": 1e300, "i": [1, {"k": 2}]
+        });
+        let s = to_string_pretty(&v).unwrap();
+        let back: serde_json::Value = serde_json::from_str(&s).unwrap();
+        assert_eq!(back["d"][0]["x"].as_f64().unwrap(), 0.333333333333);
+        assert_eq!(back["c"], json!([[1, 2], [3.25, 4]]));
+        assert_eq!(back["d"][1]["y"], json!([true, null, "s\"q"]));
+        assert_eq!(back["f"], json!([[], [[]]]));
+        assert_eq!(back["i"], json!([1, {"k": 2}]));
+        assert!(
+            s.contains("\"c\": [\n    [1, 2],\n    [3.25, 4]\n  ]"),
+            "{s}"
+        );
+        assert!(s.contains("\"g\": 0.0"), "{s}");
+        let line = to_line(&v).unwrap();
+        assert!(!line.contains('\n'));
+        assert_eq!(
+            serde_json::from_str::<serde_json::Value>(&line).unwrap(),
+            back
+        );
+    }
+
+    #[test]
+    fn round12_keeps_twelve_digits_over_the_whole_range() {
+        let mut rng = crate::rng::SplitMix64::new(7);
+        for _ in 0..20000 {
+            let e = rng.uniform(-300.0, 300.0);
+            let x = rng.uniform(-1.0, 1.0) * 10f64.powf(e);
+            let r = round12(x);
+            let exact: f64 = format!("{x:.11e}").parse().unwrap();
+            // At most one unit in the 12th digit apart (ties near .5).
+            let unit = 10f64.powi(x.abs().log10().floor() as i32 - 11);
+            assert!(
+                (r - exact).abs() <= 1.01 * unit,
+                "{x:e}: {r:e} vs {exact:e}"
+            );
+            let s = serde_json::to_string(&r).unwrap();
+            let digits = s
+                .split(['e', 'E'])
+                .next()
+                .unwrap()
+                .chars()
+                .filter(|c| c.is_ascii_digit())
+                .collect::<String>();
+            let sig = digits.trim_start_matches('0').trim_end_matches('0');
+            assert!(sig.len() <= 12, "{x:e} printed as {s}");
+        }
+    }
+}
