@@ -217,7 +217,7 @@ fn grasp_json_is_consistent() {
             .map(|x| x.as_f64().unwrap())
             .sum();
         assert!((w - 1.0).abs() < 1e-9);
-        assert!(g["immobility_margin"].as_f64().unwrap() < 0.0);
+        assert!(g["immobility_margin"].as_f64().unwrap() > 0.0);
         let faces: Vec<u64> = g["pin_faces"]
             .as_array()
             .unwrap()

@@ -168,11 +168,11 @@ pub fn check_pose(
     if s.delta <= 0.0 {
         return None;
     }
-    let rt = s.rotation.transpose();
+    let rt = s.pose.rotation.transpose();
     let mut centers = [Point3::origin(); 4];
     let mut contacts_part = [Point3::origin(); 4];
     for i in 0..4 {
-        let m = s.rotation * a.normals[i];
+        let m = s.pose.rotation * a.normals[i];
         // Inward normal up = outward normal down (plate 1), and conversely.
         let up = if a.plate2[i] { -m.z } else { m.z };
         if up <= ctx.params.tol.angle {
@@ -183,7 +183,7 @@ pub fn check_pose(
         } else {
             c.base[i]
         };
-        let x = Point3::from(rt * (centers[i].coords - s.translation));
+        let x = Point3::from(rt * (centers[i].coords - s.pose.translation));
         let p = x + a.normals[i] * r;
         if !part.face_contains(a.faces[i], &p, tol) {
             return None;
@@ -194,7 +194,7 @@ pub fn check_pose(
     // allow (see [`plate_levels`]).
     let [z_lo, z_hi] = plate_levels(&c.locators, s.delta, ctx.params);
     for v in part.vertices() {
-        let z = (s.rotation * v.coords + s.translation).z;
+        let z = s.pose.apply(v).z;
         if z < z_lo - tol || z > z_hi + tol {
             return None;
         }
@@ -213,15 +213,14 @@ pub fn check_pose(
         return None;
     }
     let stable = stability3(&sc, &a.lambda, ctx.params.tol.eigen).is_stable();
-    let contacts = contacts_part.map(|p| Point3::from(s.rotation * p.coords + s.translation));
+    let contacts = contacts_part.map(|p| s.pose.apply(&p));
     Some(Fixture {
         kind: a.kind,
         faces: a.faces,
         locators: c.locators,
         locator_centers: centers,
         plate_separation: s.delta,
-        rotation: s.rotation,
-        translation: s.translation,
+        pose: s.pose,
         contacts,
         equilibrium_weights: a.lambda,
         immobility_margin: margin,

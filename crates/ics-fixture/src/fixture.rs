@@ -1,7 +1,7 @@
 //! A four-locator immobilizing fixture.
 
 use crate::params::FixtureType;
-use ics_core::math::{Matrix3, Point3, Real, Vector3};
+use ics_core::math::{Point3, Pose3, Real};
 use serde::{Deserialize, Serialize};
 
 /// A locator: its plate (1 or 2), hole `cell` and height index, relative
@@ -33,10 +33,8 @@ pub struct Fixture {
     pub locator_centers: [Point3; 4],
     /// δ.
     pub plate_separation: Real,
-    /// Rotation of the pose (part → world).
-    pub rotation: Matrix3,
-    /// Translation of the pose.
-    pub translation: Vector3,
+    /// The pose (part → world).
+    pub pose: Pose3,
     /// Contact points on the part's surface (world frame).
     pub contacts: [Point3; 4],
     /// Equilibrium weights (sum 1).

@@ -23,7 +23,7 @@
 //! contact equations, and Newton's method on the full system polishes each
 //! solution.
 
-use ics_core::math::{Matrix3, Matrix4, Point3, Real, Vector3, Vector4};
+use ics_core::math::{Matrix3, Matrix4, Point3, Pose3, Real, Vector3, Vector4};
 use ics_core::roots::real_roots_small;
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
@@ -50,10 +50,8 @@ pub struct PoseProblem {
 pub struct PoseSolution {
     /// The plate separation δ.
     pub delta: Real,
-    /// Rotation (part → world).
-    pub rotation: Matrix3,
-    /// Translation (part → world).
-    pub translation: Vector3,
+    /// The pose (part → world).
+    pub pose: Pose3,
     /// Largest residual of the seven equations (four contacts, three
     /// torques), in length units.
     pub residual: Real,
@@ -365,14 +363,13 @@ pub fn solve_pose(p: &PoseProblem) -> Vec<PoseSolution> {
         }
         if out
             .iter()
-            .any(|s| (s.delta - d).abs() < 1e-9 * scale && (s.rotation - r).amax() < 1e-7)
+            .any(|s| (s.delta - d).abs() < 1e-9 * scale && (s.pose.rotation - r).amax() < 1e-7)
         {
             continue;
         }
         out.push(PoseSolution {
             delta: d,
-            rotation: r,
-            translation: t,
+            pose: Pose3::new(r, t),
             residual,
         });
     }

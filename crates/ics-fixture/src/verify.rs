@@ -106,13 +106,13 @@ pub fn verify_fixture(
         }
     }
     // The placed part.
-    let rot = f.rotation;
+    let rot = f.pose.rotation;
     if (rot.transpose() * rot - Matrix3::identity()).amax() > 1e-9
         || (rot.determinant() - 1.0).abs() > 1e-9
     {
         errs.push("the pose's rotation is not a rotation".into());
     }
-    let placed = part.transformed(&rot, &f.translation);
+    let placed = part.transformed(&rot, &f.pose.translation);
     for (i, c) in centres.iter().enumerate() {
         let d = placed.signed_distance(c);
         if (d - r).abs() > tol {
@@ -267,8 +267,8 @@ pub fn motion_gaps(
     let dr = Matrix3::identity() + wx * a + wx * wx * b;
     let vmat = Matrix3::identity() + wx * b + wx * wx * c;
     let dt = vmat * v;
-    let rot = dr * f.rotation;
-    let t = dr * f.translation + dt;
+    let rot = dr * f.pose.rotation;
+    let t = dr * f.pose.translation + dt;
     let placed = part.transformed(&rot, &t);
     f.locator_centers.map(|c| placed.signed_distance(&c) - r)
 }
@@ -291,7 +291,7 @@ fn wrench_matrix(f: &Fixture, normals: &[Vector3]) -> SMatrix<Real, 4, 6> {
 /// every contact at first order.
 pub fn reciprocal_twists(part: &ConvexPolyhedron, f: &Fixture) -> [[Real; 6]; 2] {
     let normals: Vec<Vector3> = (0..4)
-        .map(|i| f.rotation * part.normal(f.faces[i]))
+        .map(|i| f.pose.rotation * part.normal(f.faces[i]))
         .collect();
     let w = SMatrix::<Real, 4, 6>::from_fn(|i, k| {
         let t = f.contacts[i].coords.cross(&normals[i]);

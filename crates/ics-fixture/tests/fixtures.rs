@@ -4,7 +4,7 @@
 //! real candidates.
 
 use ics_core::geometry::ConvexPolyhedron;
-use ics_core::math::{Matrix3, Point2, Point3, Real, Vector3};
+use ics_core::math::{Matrix3, Point2, Point3, Pose3, Real, Vector3};
 use ics_core::rng::SplitMix64;
 use ics_core::shapes;
 use ics_fixture::assignment::assignments;
@@ -134,7 +134,7 @@ fn probe_matches_the_curvature_form() {
         .step_by((set.fixtures.len() / 30).max(1))
     {
         let normals: Vec<Vector3> = (0..4)
-            .map(|i| f.rotation * part.normal(f.faces[i]))
+            .map(|i| f.pose.rotation * part.normal(f.faces[i]))
             .collect();
         let sc: Vec<ics_core::mobility::SphereContact> = (0..4)
             .map(|i| ics_core::mobility::SphereContact {
@@ -240,8 +240,7 @@ fn equilibria_on_four_faces_are_always_immobile() {
                 }; 4],
                 locator_centers: contacts,
                 plate_separation: 1.0,
-                rotation: Matrix3::identity(),
-                translation: Vector3::zeros(),
+                pose: Pose3::identity(),
                 contacts,
                 equilibrium_weights: lambda,
                 immobility_margin: 0.0,
@@ -386,7 +385,7 @@ proptest! {
         // Poses compose: R' = R qᵀ.
         for (fa, fb) in a.fixtures.iter().zip(&b.fixtures) {
             if key(fa) == key(fb) {
-                prop_assert!((fb.rotation * q - fa.rotation).amax() < 1e-6);
+                prop_assert!((fb.pose.rotation * q - fa.pose.rotation).amax() < 1e-6);
             }
         }
     }

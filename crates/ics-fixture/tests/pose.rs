@@ -14,12 +14,12 @@ fn planted_poses_are_found() {
         assert!(sols.len() <= 4);
         for s in &sols {
             assert!(s.residual < 1e-9, "seed {seed}: residual {}", s.residual);
-            assert!((s.rotation.determinant() - 1.0).abs() < 1e-9);
+            assert!((s.pose.rotation.determinant() - 1.0).abs() < 1e-9);
         }
         let hit = sols.iter().any(|s| {
             (s.delta - d).abs() < 1e-8
-                && (s.rotation - r).amax() < 1e-7
-                && (s.translation - t).amax() < 1e-7
+                && (s.pose.rotation - r).amax() < 1e-7
+                && (s.pose.translation - t).amax() < 1e-7
         });
         assert!(
             hit,

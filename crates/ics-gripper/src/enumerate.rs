@@ -23,7 +23,7 @@ use ics_core::geometry::{
     polygon_polygon_distance_range2, ConvexPolyhedron, DistanceRange, HalfPlane2,
 };
 use ics_core::lattice::{scan_halfplanes2, scan_shells2, CircularShell, IndexBox, Lattice2};
-use ics_core::math::{rot_z, Matrix2, Matrix3, Point2, Point3, Real, Vector2, Vector3};
+use ics_core::math::{rot_z, Matrix2, Matrix3, Point2, Point3, Pose3, Real, Vector2, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -369,8 +369,9 @@ fn check_grasp(
     if !q.bottom.halfplanes.iter().all(|h| h.contains(&cop, tau)) {
         return None;
     }
-    let margin = -sin.amplitude * q.m;
-    if margin >= 0.0 {
+    // The margin A M > 0 (positive when immobile, docs/json.md).
+    let margin = sin.amplitude * q.m;
+    if margin <= 0.0 {
         return None;
     }
     let bottom_w = barycentric_fan(&q.bottom.polygon, &cop);
@@ -401,8 +402,7 @@ fn check_grasp(
         pins: [0, 1, 2].map(|i| [cells[i][0], cells[i][1], hs[i]]),
         pin_tips,
         jaw_separation: delta,
-        rotation,
-        translation,
+        pose: Pose3::new(rotation, translation),
         theta,
         object_xy: [t.x, t.y],
         contacts,

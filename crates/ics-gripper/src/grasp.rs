@@ -1,6 +1,6 @@
 //! An immobilizing grasp.
 
-use ics_core::math::{Matrix3, Point3, Real, Vector3};
+use ics_core::math::{Point3, Pose3, Real};
 use serde::{Deserialize, Serialize};
 
 /// An immobilizing grasp of the pin-array gripper (Lemma 1, with the
@@ -20,10 +20,8 @@ pub struct Grasp {
     pub pin_tips: [Point3; 3],
     /// Jaw separation δ₀: the tip of a pin with height index 0 is at z = δ₀.
     pub jaw_separation: Real,
-    /// Rotation of the pose (part coordinates → gripper frame).
-    pub rotation: Matrix3,
-    /// Translation of the pose.
-    pub translation: Vector3,
+    /// The pose (part coordinates → gripper frame).
+    pub pose: Pose3,
     /// θ₀ = α + π: the rotation about z of the object frame.
     pub theta: Real,
     /// `(x, y)`: the position of the object frame's origin.
@@ -33,14 +31,15 @@ pub struct Grasp {
     /// Equilibrium weights: the three pins, then one per bottom-face
     /// vertex (in the face's vertex order); they sum to 1.
     pub equilibrium_weights: Vec<Real>,
-    /// `nᵀ K n` of eq. (4.6): `−A M`, negative.
+    /// The immobility margin `A M = −nᵀ K n` of eq. (4.6): positive for an
+    /// immobilizing grasp, larger is more robust (docs/json.md conventions).
     pub immobility_margin: Real,
 }
 
 impl Grasp {
     /// Map a part point to the gripper frame.
     pub fn to_gripper(&self, p: &Point3) -> Point3 {
-        Point3::from(self.rotation * p.coords + self.translation)
+        self.pose.apply(p)
     }
     /// The grid cells used, as `(column, row)` relative to pin 1.
     pub fn cells(&self) -> [[i64; 2]; 3] {

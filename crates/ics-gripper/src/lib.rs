@@ -25,7 +25,7 @@
 //! let params = GripperParams { grid: 4, heights: 6, ..GripperParams::default() };
 //! let out = enumerate_grasps(&part, &params, Pruning::Full, &|_| {}).unwrap();
 //! assert!(!out.grasps.is_empty());
-//! assert!(out.grasps.iter().all(|g| g.immobility_margin < 0.0));
+//! assert!(out.grasps.iter().all(|g| g.immobility_margin > 0.0));
 //! ```
 
 mod dominance;

@@ -51,7 +51,7 @@ impl Verification {
 /// Re-check a grasp of `part` from scratch.
 pub fn verify_grasp(part: &ConvexPolyhedron, g: &Grasp, params: &GripperParams) -> Verification {
     let r = params.pin_radius;
-    let placed = part.transformed(&g.rotation, &g.translation);
+    let placed = part.placed(&g.pose);
     let mut contact_outside: Real = Real::NEG_INFINITY;
     let mut clearance = Real::INFINITY;
     let mut plane_error: Real = 0.0;
@@ -151,7 +151,7 @@ pub fn verify_grasp(part: &ConvexPolyhedron, g: &Grasp, params: &GripperParams) 
     let mut isolated = true;
     for eps in [1e-3, -1e-3, 1e-2, -1e-2, 0.1, -0.1] {
         let rz = ics_core::math::rot_z(eps);
-        let rot = rz * g.rotation;
+        let rot = rz * g.pose.rotation;
         let mut lp = LinearProgram::new(3); // x, y, s
                                             // Tip i clear of plane of face i: n_i'·(tip − (rz·X + t)) ... in
                                             // terms of t: plane after motion is n'·p = o' + n'·t.
@@ -161,7 +161,7 @@ pub fn verify_grasp(part: &ConvexPolyhedron, g: &Grasp, params: &GripperParams) 
             let o_part = part.offset(f) - r;
             let n = rot * n_part;
             // Plane: n·p = o_part + n·(rz·g.translation + t) with p in gripper frame.
-            let base = o_part + n.dot(&(rz * g.translation));
+            let base = o_part + n.dot(&(rz * g.pose.translation));
             // Clearance of the tip on the *outside*: base + n·t − n·tip ≥ s.
             let tip = g.pin_tips[i].coords;
             lp.add(

@@ -62,9 +62,9 @@ fn small_case() -> (ConvexPolyhedron, GripperParams, CaptureGraph) {
 fn placed(part: &ConvexPolyhedron, g: &CaptureGraph, n: usize) -> ConvexPolyhedron {
     let nd = g.nodes[n];
     let gr = &g.grasps[nd.grasp as usize];
-    let t =
-        gr.translation + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
-    part.transformed(&gr.rotation, &t)
+    let t = gr.pose.translation
+        + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
+    part.transformed(&gr.pose.rotation, &t)
 }
 
 /// Configuration `a` lies in V(δ*) of node `b`, from the 3D geometry: with
@@ -168,7 +168,7 @@ fn plans_are_valid_step_by_step() {
         assert!(in_free_space_3d(&part, &g, a, b), "step {a} -> {b}");
         // Closing on b from δ* brings the part to b: b itself is immobile.
         let nb = g.nodes[b];
-        assert!(g.grasps[nb.grasp as usize].immobility_margin < 0.0);
+        assert!(g.grasps[nb.grasp as usize].immobility_margin > 0.0);
         assert!(g.delta_star(b) >= g.delta0(b));
     }
     // Pins of every node stay on the plate and within the heights.

@@ -18,7 +18,7 @@ fn run(part: &ConvexPolyhedron, p: &GripperParams, mode: Pruning) -> Vec<Grasp> 
 fn check_all(part: &ConvexPolyhedron, grasps: &[Grasp], p: &GripperParams) {
     let scale = part.diameter();
     for g in grasps {
-        let placed = part.transformed(&g.rotation, &g.translation);
+        let placed = part.placed(&g.pose);
         for i in 0..3 {
             let f = g.pin_faces[i];
             // Contacts lie inside their faces to within 1e-9.
@@ -73,7 +73,7 @@ fn check_all(part: &ConvexPolyhedron, grasps: &[Grasp], p: &GripperParams) {
         // rotations), recomputed from the contacts (eq. 4.6).
         let v = verify_grasp(part, g, p);
         assert!(
-            v.margin < 0.0 && (v.margin - g.immobility_margin).abs() < 1e-9,
+            v.margin < 0.0 && (v.margin + g.immobility_margin).abs() < 1e-9,
             "{v:?} vs {}",
             g.immobility_margin
         );
@@ -149,7 +149,7 @@ fn tetrahedron_grasp_checked_by_hand() {
         "hand calculation is consistent"
     );
     assert!(g.object_xy[0].abs() < 1e-12 && (g.object_xy[1] - y).abs() < 1e-12);
-    assert!((g.immobility_margin + amp / 4.0).abs() < 1e-12);
+    assert!((g.immobility_margin - amp / 4.0).abs() < 1e-12);
     for w in &g.equilibrium_weights[..3] {
         assert!((w - 0.25).abs() < 1e-12);
     }

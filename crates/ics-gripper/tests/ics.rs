@@ -132,7 +132,7 @@ struct FloodModel {
 
 impl FloodModel {
     fn new(part: &ConvexPolyhedron, g: &Grasp, p: &GripperParams) -> Self {
-        let up = g.rotation.transpose() * Vector3::z();
+        let up = g.pose.rotation.transpose() * Vector3::z();
         let mut planes = Vec::new();
         let mut prisms = Vec::new();
         let mut down = Vec::new();
@@ -167,8 +167,8 @@ impl FloodModel {
             })
             .collect();
         FloodModel {
-            rot0: g.rotation,
-            t0: g.translation,
+            rot0: g.pose.rotation,
+            t0: g.pose.translation,
             tips,
             planes,
             down,

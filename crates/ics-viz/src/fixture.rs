@@ -17,7 +17,7 @@ pub fn fixture_view3d(
     view: Vector3,
     title: &str,
 ) -> String {
-    let placed = part.transformed(&f.rotation, &f.translation);
+    let placed = part.placed(&f.pose);
     let [z1, z2] = plate_levels(&f.locators, f.plate_separation, p);
     let mut sv = SolidView::new(view, Vector3::z());
     let (mut x0, mut y0, mut x1, mut y1) = (

@@ -20,7 +20,7 @@ pub fn grasp_top_view(
     let minc = cells.iter().map(|c| c[0]).min().unwrap_or(0);
     let minr = cells.iter().map(|c| c[1]).min().unwrap_or(0);
     let shift = ics_core::math::Vector2::new(-minc as Real * p.pitch, -minr as Real * p.pitch);
-    let placed = part.transformed(&g.rotation, &g.translation);
+    let placed = part.placed(&g.pose);
     let k = p.grid as Real;
     let mut pts: Vec<Point2> = placed
         .vertices()
@@ -150,7 +150,7 @@ pub fn sinusoid_plot(
 /// three pin tips (spheres) with their rods.
 pub fn grasp_view3d(part: &ConvexPolyhedron, g: &Grasp, p: &GripperParams, title: &str) -> String {
     use ics_core::math::{Point3, Vector3};
-    let placed = part.transformed(&g.rotation, &g.translation);
+    let placed = part.placed(&g.pose);
     let mut view = crate::SolidView::new(Vector3::new(-0.9, -1.3, -0.8), Vector3::z());
     let (mut x0, mut y0, mut x1, mut y1) = (
         Real::INFINITY,
@@ -325,9 +325,9 @@ pub fn plan_strip(
     let outline = |n: usize| -> Vec<Point2> {
         let nd = graph.nodes[n];
         let g = &graph.grasps[nd.grasp as usize];
-        let t = g.translation
+        let t = g.pose.translation
             + ics_core::math::Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * p.pitch;
-        let placed = part.transformed(&g.rotation, &t);
+        let placed = part.transformed(&g.pose.rotation, &t);
         let pts: Vec<Point2> = placed
             .vertices()
             .iter()

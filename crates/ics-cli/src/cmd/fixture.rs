@@ -3,7 +3,7 @@
 
 use crate::bad_input;
 use crate::cmd::grasp::{part_json, PruningArg};
-use crate::json::{m3, num, p3, v3};
+use crate::json::{num, p3};
 use crate::progress::Progress;
 use clap::{Args, ValueEnum};
 use ics_fixture::enumerate::{physical_heights, plate_levels};
@@ -123,7 +123,7 @@ pub fn fixture_json(f: &Fixture, p: &FixtureParams) -> Value {
         "locator_centers": f.locator_centers.iter().map(p3).collect::<Vec<_>>(),
         "plate_separation": num(f.plate_separation),
         "plate_levels": plate_levels(&f.locators, f.plate_separation, p).map(num),
-        "pose": {"rotation": m3(&f.rotation), "translation": v3(&f.translation)},
+        "pose": ics_core::output::to_value(&f.pose).expect("a pose serializes"),
         "contacts": f.contacts.iter().map(p3).collect::<Vec<_>>(),
         "equilibrium_weights": f.equilibrium_weights.iter().map(|w| num(*w)).collect::<Vec<_>>(),
         "immobility_margin": num(f.immobility_margin),

@@ -1,7 +1,7 @@
 //! `ics grasp`: every immobilizing grasp of the pin-array gripper (§4.3).
 
 use crate::bad_input;
-use crate::json::{m3, num, p3, v3};
+use crate::json::{num, p3};
 use crate::progress::Progress;
 use clap::{Args, ValueEnum};
 use ics_core::geometry::ConvexPolyhedron;
@@ -119,7 +119,7 @@ pub fn grasp_json(g: &Grasp) -> Value {
         "pins": g.pins,
         "pin_tips": g.pin_tips.iter().map(p3).collect::<Vec<_>>(),
         "jaw_separation": num(g.jaw_separation),
-        "pose": {"rotation": m3(&g.rotation), "translation": v3(&g.translation)},
+        "pose": ics_core::output::to_value(&g.pose).expect("a pose serializes"),
         "contacts": g.contacts.iter().map(p3).collect::<Vec<_>>(),
         "equilibrium_weights": g.equilibrium_weights.iter().map(|w| num(*w)).collect::<Vec<_>>(),
         "immobility_margin": num(g.immobility_margin),

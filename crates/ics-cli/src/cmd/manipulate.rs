@@ -71,14 +71,14 @@ pub fn config_json(g: &CaptureGraph, n: usize) -> Value {
     let c = g.config(n);
     let nd = g.nodes[n];
     let gr = &g.grasps[nd.grasp as usize];
-    let t =
-        gr.translation + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
+    let t = gr.pose.translation
+        + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
     json!({
         "bottom_face": c.bottom_face,
         "x": num(c.x),
         "y": num(c.y),
         "theta": num(c.theta),
-        "rotation": m3(&gr.rotation),
+        "rotation": m3(&gr.pose.rotation),
         "translation": v3(&t),
     })
 }

@@ -437,8 +437,13 @@ impl ConvexPolyhedron {
         out.sort_unstable();
         out
     }
-    /// The polyhedron moved by the rotation `r` then the translation `t`
-    /// (`p ↦ r p + t`). Faces keep their indices.
+    /// The polyhedron placed by `pose` (`p ↦ R p + t`). Faces keep their
+    /// indices.
+    pub fn placed(&self, pose: &crate::math::Pose3) -> ConvexPolyhedron {
+        self.transformed(&pose.rotation, &pose.translation)
+    }
+
+    /// The polyhedron moved by `p ↦ r p + t` (`r` a rotation).
     pub fn transformed(&self, r: &Matrix3, t: &Vector3) -> ConvexPolyhedron {
         let vertices: Vec<Point3> = self
             .vertices

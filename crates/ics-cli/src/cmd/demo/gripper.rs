@@ -23,7 +23,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                     .grasps
                     .iter()
                     .enumerate()
-                    .min_by(|a, b| a.1.immobility_margin.total_cmp(&b.1.immobility_margin))
+                    .max_by(|a, b| a.1.immobility_margin.total_cmp(&b.1.immobility_margin))
                     .map(|(i, _)| i)
                     .unwrap_or(0);
                 let mut figs = String::new();
