@@ -151,9 +151,12 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     let (name, part) = ics_io::load_polyhedron(&a.part)?;
     let pruning: Pruning = a.pruning.into();
     let (set, secs) = plan(&part, &params, pruning, a.quiet || a.json)?;
-    let ics = a
-        .with_ics
-        .then(|| crate::cmd::manipulate::ics_of_grasps(&part, &set.grasps, &params));
+    let ics = a.with_ics.then(|| {
+        set.grasps
+            .iter()
+            .map(|g| ics_gripper::GraspIcs::new(&part, g, &params))
+            .collect::<Vec<_>>()
+    });
     if let Some(dir) = &a.svg {
         std::fs::create_dir_all(dir)
             .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
