@@ -57,15 +57,6 @@ fn parse_pose(s: &str, what: &str) -> anyhow::Result<Pose> {
     Ok(Pose::Config(x, y, th))
 }
 
-/// δ* and the orientation range of every grasp (`None` when not found).
-pub fn ics_of_grasps(
-    part: &ConvexPolyhedron,
-    grasps: &[Grasp],
-    p: &GripperParams,
-) -> Vec<Option<GraspIcs>> {
-    grasps.iter().map(|g| GraspIcs::new(part, g, p)).collect()
-}
-
 /// The JSON of a node's configuration.
 pub fn config_json(g: &CaptureGraph, n: usize) -> Value {
     let c = g.config(n);
