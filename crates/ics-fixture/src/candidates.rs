@@ -134,16 +134,18 @@ fn intersect(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
     *a = out;
 }
 
-/// The δ values (as intervals) for which a plate-2 locator at horizontal
-/// position `(x, y)` whose centre is at `z = δ − drop` lies in every shell.
+/// The δ values (as intervals, at least `lo`) for which a plate-2 locator
+/// at horizontal position `(x, y)` whose centre is at `z = δ − drop` lies
+/// in every shell.
 fn delta_spans(
     shells: &[SphericalShell],
     x: Real,
     y: Real,
     drop: Real,
+    lo: Real,
     eps: Real,
 ) -> Vec<(Real, Real)> {
-    let mut z = vec![(0.0, Real::INFINITY)];
+    let mut z = vec![(lo, Real::INFINITY)];
     for s in shells {
         let sp: Vec<(Real, Real)> = s
             .vertical_spans(x, y, eps)
@@ -169,9 +171,26 @@ pub struct CandidateScan<'a> {
     pub ranges: Option<&'a [[DistanceRange; 4]; 4]>,
     /// Slack for the vertical-span tests.
     pub eps: Real,
+    /// A lower bound on the physical gap between the plates' surfaces
+    /// (the part's smallest vertical extent, less the tolerances): see
+    /// [`CandidateScan::delta_floor`].
+    pub min_gap: Real,
 }
 
 impl CandidateScan<'_> {
+    /// The smallest δ a fixture can have once the largest relative height
+    /// on plate 1 is `max1` and on plate 2 at most `max2`: in the most open
+    /// realization ([`plate_levels`](crate::enumerate::plate_levels)) the
+    /// plates' surfaces are `(H − 1 − max1)·step` below locator 1's centre
+    /// and `(H − 1 − max2)·step` above δ, and the part, whose vertical
+    /// extent is at least `min_gap`, lies between them. δ itself (the
+    /// height of the first plate-2 centre above locator 1's) may be
+    /// negative.
+    pub fn delta_floor(&self, max1: i64, max2: i64) -> Real {
+        let g = &self.grid;
+        self.min_gap - ((g.heights - max1) + (g.heights - max2)) as Real * g.step
+    }
+
     /// The positions `[column, row, height]` of locator 2 (plate 1), in
     /// scan order.
     pub fn second_locators(&self) -> Vec<[i64; 3]> {
@@ -320,7 +339,8 @@ impl CandidateScan<'_> {
                     scan_shells2(&discs, &g.lattice2(), &b2, |c| cells.push(c));
                     for [x, y] in cells {
                         let p = g.point(x, y, 0.0);
-                        if !delta_spans(&shells, p.x, p.y, 0.0, self.eps).is_empty() {
+                        let lo = self.delta_floor(h2.max(h3).max(0), 0);
+                        if !delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps).is_empty() {
                             emit(x, y);
                         }
                     }
@@ -357,7 +377,10 @@ impl CandidateScan<'_> {
                 scan_shells2(&discs, &g.lattice2(), &b2, |c| cells.push(c));
                 for [x, y] in cells {
                     let p = g.point(x, y, 0.0);
-                    let z = delta_spans(&shells, p.x, p.y, 0.0, self.eps);
+                    // Plate 2's largest relative height is not known yet:
+                    // take the most permissive (0, the first locator's).
+                    let lo = self.delta_floor(h2.max(0), 0);
+                    let z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
                     if !z.is_empty() {
                         l3s.push(([x, y], z));
                     }
@@ -424,7 +447,9 @@ impl CandidateScan<'_> {
                     let shells = [shell(c1, &r[0][3]), shell(c2, &r[1][3])];
                     for [x, y, h4] in l4s {
                         let p = g.point(x, y, 0.0);
-                        let mut z = delta_spans(&shells, p.x, p.y, h4 as Real * g.step, self.eps);
+                        let lo = self.delta_floor(h2.max(0), h4.max(0));
+                        let mut z =
+                            delta_spans(&shells, p.x, p.y, h4 as Real * g.step, lo, self.eps);
                         intersect(&mut z, &z3);
                         if !z.is_empty() {
                             emit(x, y, h4);
@@ -510,15 +535,30 @@ mod tests {
                     grid: grid(k, h),
                     ranges: None,
                     eps: 0.0,
+                    min_gap: 0.0,
                 };
                 assert_eq!(scan.count(), want, "{kind:?} K={k} H={h} box scan");
             }
         }
     }
 
-    /// Whether some δ > 0 puts every pair of centres within its range:
-    /// breakpoints of the pair constraints, then midpoints between them.
-    fn feasible(c: &Candidate, r: &[[DistanceRange; 4]; 4]) -> bool {
+    /// Whether some δ at least `floor(c)` puts every pair of centres within
+    /// its range: breakpoints of the pair constraints, then midpoints
+    /// between them.
+    fn feasible(c: &Candidate, r: &[[DistanceRange; 4]; 4], g: &Grid, min_gap: Real) -> bool {
+        // The plate gap δ + (H−1−max₁)·step + (H−1−max₂)·step must reach
+        // min_gap (most open realization).
+        let open = |plate: u8| {
+            let m = c
+                .locators
+                .iter()
+                .filter(|l| l.plate == plate)
+                .map(|l| l.height)
+                .max()
+                .unwrap();
+            (g.heights - m) as Real * g.step
+        };
+        let floor = min_gap - open(1) - open(2);
         let at = |d: Real| -> [Point3; 4] {
             std::array::from_fn(|i| {
                 if c.locators[i].plate == 2 {
@@ -537,7 +577,7 @@ mod tests {
                 })
             })
         };
-        let mut bp = vec![0.0];
+        let mut bp = vec![floor];
         for i in 0..4 {
             for j in 0..4 {
                 if c.locators[i].plate == 1 && c.locators[j].plate == 2 {
@@ -553,20 +593,21 @@ mod tests {
                 }
             }
         }
-        bp.retain(|&d| d >= 0.0);
+        bp.retain(|&d| d >= floor);
         bp.sort_by(|a, b| a.total_cmp(b));
         let mut tests: Vec<Real> = bp.clone();
         for w in bp.windows(2) {
             tests.push(0.5 * (w[0] + w[1]));
         }
         tests.push(bp.last().unwrap() + 1.0);
-        tests.into_iter().filter(|&d| d > 0.0).any(ok)
+        tests.into_iter().filter(|&d| d >= floor).any(ok)
     }
 
     #[test]
     fn shell_scan_equals_filtered_box() {
         // Random ranges: the shell scan must return exactly the box
-        // candidates satisfying the distance constraints for some δ > 0.
+        // candidates satisfying the distance constraints for some δ whose
+        // plate gap reaches min_gap (δ itself may be negative).
         let mut rng = ics_core::rng::SplitMix64::new(12);
         for kind in [FixtureType::I, FixtureType::II] {
             for _ in 0..4 {
@@ -583,17 +624,20 @@ mod tests {
                     }
                 }
                 let g = grid(3, 3);
+                let min_gap = rng.uniform(0.0, 3.0);
                 let shells = CandidateScan {
                     kind,
                     grid: g,
                     ranges: Some(&r),
                     eps: 1e-12,
+                    min_gap,
                 };
                 let boxed = CandidateScan {
                     kind,
                     grid: g,
                     ranges: None,
                     eps: 1e-12,
+                    min_gap,
                 };
                 let mut got = Vec::new();
                 for l2 in shells.second_locators() {
@@ -602,7 +646,7 @@ mod tests {
                 let mut want = Vec::new();
                 for l2 in boxed.second_locators() {
                     boxed.for_each(l2, &mut |c| {
-                        if feasible(c, &r) {
+                        if feasible(c, &r, &g, min_gap) {
                             want.push(c.locators);
                         }
                     });

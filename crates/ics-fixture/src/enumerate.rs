@@ -150,12 +150,28 @@ pub fn physical_heights(
     locators.map(|l| l.height + top - max_h(l.plate))
 }
 
+/// A lower bound on the vertical extent of the part in any orientation:
+/// twice the radius of the largest ball about the centroid inside it (the
+/// smallest distance from the centroid to a face plane).
+pub fn min_vertical_extent(part: &ConvexPolyhedron) -> Real {
+    let g = part.centroid();
+    let rho = (0..part.face_count())
+        .map(|f| part.plane(f).signed_distance(&g))
+        .fold(Real::INFINITY, Real::min);
+    2.0 * rho.max(0.0)
+}
+
 /// Check a pose of a candidate (§3.4.3 and "what counts as a fixture"):
-/// δ > 0; each contact inside its face (edges count); plate-1 faces facing
-/// down and plate-2 faces facing up (so a locator's post, below or above
-/// its sphere, stays clear of a convex part); the part between the plates
-/// of [`plate_levels`]; `K`
+/// each contact inside its face (edges count); plate-1 faces facing down
+/// and plate-2 faces facing up (so a locator's post, below or above its
+/// sphere, stays clear of a convex part); the part between the plates of
+/// [`plate_levels`], with a positive gap between their surfaces; `K`
 /// negative definite (eq. 3.2). Returns the fixture when all hold.
+///
+/// δ, the height of the first plate-2 locator's centre above locator 1's,
+/// is a relative quantity and may be negative (a plate-2 reference locator
+/// hanging lower than the plate-1 one): only the physical gap between the
+/// plates' surfaces must be positive.
 pub fn check_pose(
     ctx: &CheckContext,
     a: &Assignment,
@@ -165,9 +181,6 @@ pub fn check_pose(
     let part = ctx.part;
     let r = ctx.params.locator_radius;
     let tol = ctx.tol_len;
-    if s.delta <= 0.0 {
-        return None;
-    }
     let rt = s.pose.rotation.transpose();
     let mut centers = [Point3::origin(); 4];
     let mut contacts_part = [Point3::origin(); 4];
@@ -193,6 +206,9 @@ pub fn check_pose(
     // Between the plates, realized with the tallest locators the heights
     // allow (see [`plate_levels`]).
     let [z_lo, z_hi] = plate_levels(&c.locators, s.delta, ctx.params);
+    if z_hi <= z_lo {
+        return None;
+    }
     for v in part.vertices() {
         let z = s.pose.apply(v).z;
         if z < z_lo - tol || z > z_hi + tol {
@@ -292,12 +308,21 @@ pub fn enumerate_fixtures(
     let (nq, asg) = assignments(part, params, opts.types);
     let grid = Grid::new(params);
     let eps = 10.0 * params.tol.length_at(part.diameter());
-    fn scan_of(a: &Assignment, pruning: Pruning, grid: Grid, eps: Real) -> CandidateScan<'_> {
+    let ctx = CheckContext::new(part, params);
+    let min_gap = min_vertical_extent(part) - 2.0 * ctx.tol_len - eps;
+    fn scan_of(
+        a: &Assignment,
+        pruning: Pruning,
+        grid: Grid,
+        eps: Real,
+        min_gap: Real,
+    ) -> CandidateScan<'_> {
         CandidateScan {
             kind: a.kind,
             grid,
             ranges: a.ranges(pruning),
             eps,
+            min_gap,
         }
     }
     let mut counts = FixtureCounts {
@@ -315,7 +340,7 @@ pub fn enumerate_fixtures(
                 if a.rejected(pruning) {
                     0
                 } else {
-                    scan_of(a, pruning, grid, eps).count()
+                    scan_of(a, pruning, grid, eps, min_gap).count()
                 }
             })
             .sum()
@@ -339,14 +364,13 @@ pub fn enumerate_fixtures(
         if a.rejected(opts.pruning) {
             continue;
         }
-        for l2 in scan_of(a, opts.pruning, grid, eps).second_locators() {
+        for l2 in scan_of(a, opts.pruning, grid, eps, min_gap).second_locators() {
             units.push((i, l2));
         }
     }
     let total = units.len() as u64;
     let done = AtomicU64::new(0);
     progress(0, total);
-    let ctx = CheckContext::new(part, params);
     let chunk = 256.max(rayon::current_num_threads() * 16);
     let mut candidates = 0;
     for block in units.chunks(chunk) {
@@ -354,7 +378,7 @@ pub fn enumerate_fixtures(
             .par_iter()
             .map(|&(i, l2)| {
                 let a = &asg[i];
-                let r = solve_unit(&ctx, a, &scan_of(a, opts.pruning, grid, eps), l2);
+                let r = solve_unit(&ctx, a, &scan_of(a, opts.pruning, grid, eps, min_gap), l2);
                 let d = done.fetch_add(1, Ordering::Relaxed) + 1;
                 progress(d, total);
                 r

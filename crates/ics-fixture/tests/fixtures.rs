@@ -307,6 +307,7 @@ fn solver_finds_every_pose_of_real_candidates() {
             grid: Grid::new(&p),
             ranges: a.ranges(Pruning::Shells),
             eps: 1e-9,
+            min_gap: 0.0,
         };
         let mut cands = Vec::new();
         for l2 in scan.second_locators() {
