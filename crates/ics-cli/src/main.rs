@@ -1,16 +1,21 @@
 //! `ics`: the command-line front end of inescapable.
 //!
-//! Exit codes: 0 success, 2 bad input (unreadable or invalid files, bad
-//! arguments), 1 internal failure. Errors go to stderr.
+//! Exit codes: 0 success, 1 internal failure (including a failed write to
+//! stdout), 2 bad input (unreadable or invalid files, bad arguments, output
+//! paths that cannot be written; found before computing), 3 no solution
+//! (a planner found no plan). Errors go to stderr.
 
 mod cmd;
 mod error;
 mod json;
+mod legacy;
+mod opts;
+mod out;
 mod progress;
 mod report;
+mod text;
 
 use clap::{Parser, Subcommand};
-use error::InputError;
 
 /// Plans how to hold parts and move them with guarantees (second-order
 /// immobility and inescapable configuration-space regions).
@@ -58,10 +63,20 @@ fn run(cli: Cli) -> anyhow::Result<()> {
 }
 
 fn main() {
+    out::install_signal_handlers();
     std::panic::set_hook(Box::new(|info| {
+        let msg = info.to_string();
         // `ics ... | head`: the reader went away; stop quietly.
-        if info.to_string().contains("Broken pipe") {
+        if msg.contains("Broken pipe") {
             std::process::exit(0);
+        }
+        // A `println!` that could not write (e.g. stdout on a full disk).
+        if let Some(i) = msg.find("failed printing to stdout") {
+            eprintln!(
+                "error: cannot write to stdout{}",
+                &msg[i + 25..].lines().next().unwrap_or("")
+            );
+            std::process::exit(1);
         }
         eprintln!("ics: internal error: {info}");
         eprintln!("This is a bug in ics; please report it with the command that triggered it.");
@@ -70,9 +85,6 @@ fn main() {
     let cli = Cli::parse();
     if let Err(e) = run(cli) {
         eprintln!("error: {e:#}");
-        let input = e
-            .chain()
-            .any(|c| c.is::<InputError>() || c.is::<ics_io::IoError>());
-        std::process::exit(if input { 2 } else { 1 });
+        std::process::exit(error::exit_code(&e));
     }
 }

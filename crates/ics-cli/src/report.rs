@@ -1,8 +1,8 @@
-//! The report folder written by `ics demo`: files are written into a
-//! temporary folder next to the target and moved into place only when
-//! everything succeeded, so a failed run never leaves a half-written report.
+//! The report folder written by `ics demo`: built as a unit by the shared
+//! writer ([`OutDir`]), so a failed run never leaves a half-written report
+//! and only a folder an earlier report wrote is ever replaced.
 
-use anyhow::Context;
+use crate::out::OutDir;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -18,56 +18,42 @@ pub struct Section {
 
 /// A report being written.
 pub struct Report {
-    tmp: PathBuf,
-    target: PathBuf,
+    dir: OutDir,
     sections: Vec<Section>,
-    finished: bool,
 }
 
 impl Report {
-    /// Start a report that will end up at `target`.
+    /// Start a report that will end up at `target` (validated now: exit 2
+    /// for a path that cannot be used).
     pub fn new(target: &Path) -> anyhow::Result<Self> {
-        let parent = target
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
-        let name = target
-            .file_name()
-            .map(|n| n.to_string_lossy().to_string())
-            .unwrap_or_else(|| "ics-report".into());
-        let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-        if tmp.exists() {
-            std::fs::remove_dir_all(&tmp).ok();
-        }
-        std::fs::create_dir_all(&tmp)
-            .with_context(|| format!("cannot create {}", tmp.display()))?;
         Ok(Report {
-            tmp,
-            target: target.to_path_buf(),
+            dir: OutDir::prepare(target)?,
             sections: Vec::new(),
-            finished: false,
         })
     }
     /// Write a file (path relative to the report root).
     pub fn write(&self, rel: &str, contents: &str) -> anyhow::Result<()> {
-        let p = self.tmp.join(rel);
-        if let Some(d) = p.parent() {
-            std::fs::create_dir_all(d)?;
-        }
-        std::fs::write(&p, contents).with_context(|| format!("cannot write {}", p.display()))
+        self.dir.write(rel, contents)
     }
-    /// Write pretty JSON.
+    /// Write a hand-built JSON value (legacy; prefer [`Report::write_doc`]).
     pub fn write_json(&self, rel: &str, v: &Value) -> anyhow::Result<()> {
         self.write(rel, &(crate::json::pretty(v) + "\n"))
+    }
+    /// Write a typed result as the document `command` prints.
+    pub fn write_doc<T: serde::Serialize>(
+        &self,
+        rel: &str,
+        command: &str,
+        result: &T,
+    ) -> anyhow::Result<()> {
+        self.dir.write_json(rel, command, result)
     }
     /// Add a section.
     pub fn add(&mut self, s: Section) {
         self.sections.push(s);
     }
     /// Write index.html and move the report into place.
-    pub fn finish(mut self) -> anyhow::Result<PathBuf> {
+    pub fn finish(self) -> anyhow::Result<PathBuf> {
         let mut nav = String::new();
         let mut body = String::new();
         for s in &self.sections {
@@ -88,24 +74,7 @@ impl Report {
             env!("CARGO_PKG_VERSION")
         );
         self.write("index.html", &html)?;
-        if self.target.exists() {
-            let old = self.tmp.with_extension("old");
-            std::fs::rename(&self.target, &old)
-                .with_context(|| format!("cannot replace {}", self.target.display()))?;
-            std::fs::remove_dir_all(&old).ok();
-        }
-        std::fs::rename(&self.tmp, &self.target)
-            .with_context(|| format!("cannot create {}", self.target.display()))?;
-        self.finished = true;
-        Ok(self.target.clone())
-    }
-}
-
-impl Drop for Report {
-    fn drop(&mut self) {
-        if !self.finished {
-            std::fs::remove_dir_all(&self.tmp).ok();
-        }
+        self.dir.commit()
     }
 }
 

@@ -35,6 +35,7 @@ pub mod mobility;
 pub mod output;
 pub mod pose;
 pub mod pruning;
+pub mod report;
 pub mod rng;
 pub mod roots;
 pub mod shapes;

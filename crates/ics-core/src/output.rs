@@ -123,6 +123,76 @@ pub fn to_value<T: Serialize + ?Sized>(value: &T) -> io::Result<serde_json::Valu
     serde_json::from_str(&to_line(value)?).map_err(io::Error::from)
 }
 
+/// A result document written while its main array is still being
+/// computed, byte for byte as [`to_writer_pretty`] writes the whole
+/// [`Document`]: the head's keys, then `key: [...]` item by item, then the
+/// tail's keys. Memory stays bounded by one item.
+///
+/// ```
+/// #[derive(serde::Serialize)]
+/// struct Head { part: &'static str }
+/// #[derive(serde::Serialize)]
+/// struct Tail { count: usize }
+/// #[derive(serde::Serialize)]
+/// struct Whole { part: &'static str, items: Vec<[f64; 2]>, count: usize }
+/// let mut buf = Vec::new();
+/// let mut s = ics_core::output::JsonArrayStream::begin(&mut buf, "demo", &Head { part: "p" }, "items").unwrap();
+/// s.item(&[1.0, 0.5]).unwrap();
+/// s.item(&[2.0, 1.0 / 3.0]).unwrap();
+/// s.end(&Tail { count: 2 }).unwrap();
+/// let whole = Whole { part: "p", items: vec![[1.0, 0.5], [2.0, 1.0 / 3.0]], count: 2 };
+/// let expected = ics_core::output::to_string_pretty(&ics_core::output::Document::new("demo", &whole)).unwrap();
+/// assert_eq!(String::from_utf8(buf).unwrap(), expected + "\n");
+/// ```
+pub struct JsonArrayStream<W: Write> {
+    w: W,
+    any: bool,
+}
+
+impl<W: Write> JsonArrayStream<W> {
+    /// Write the document's head (`schema_version`, `command`, then the
+    /// keys of `head`) and open the array `key`.
+    pub fn begin<H: Serialize>(mut w: W, command: &str, head: &H, key: &str) -> io::Result<Self> {
+        let h = to_string_pretty(&Document::new(command, head))?;
+        let body = h.strip_suffix("\n}").unwrap_or(&h);
+        w.write_all(body.as_bytes())?;
+        w.write_all(b",\n  ")?;
+        serde_json::to_writer(&mut w, key).map_err(io::Error::from)?;
+        w.write_all(b": [")?;
+        Ok(JsonArrayStream { w, any: false })
+    }
+    /// Append one array item.
+    pub fn item<T: Serialize + ?Sized>(&mut self, item: &T) -> io::Result<()> {
+        let s = to_string_pretty(item)?;
+        self.w.write_all(if self.any { b",\n" } else { b"\n" })?;
+        self.any = true;
+        for (i, line) in s.split('\n').enumerate() {
+            if i > 0 {
+                self.w.write_all(b"\n")?;
+            }
+            self.w.write_all(b"    ")?;
+            self.w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+    /// Close the array, write the keys of `tail` and end the document
+    /// (with a final newline).
+    pub fn end<T: Serialize>(mut self, tail: &T) -> io::Result<W> {
+        self.w.write_all(if self.any { b"\n  ]" } else { b"]" })?;
+        let t = to_string_pretty(tail)?;
+        let inner = t.strip_prefix('{').unwrap_or(&t);
+        let inner = inner.strip_suffix('}').unwrap_or(inner);
+        let inner = inner.trim_end_matches('\n');
+        if !inner.is_empty() {
+            self.w.write_all(b",")?;
+            self.w.write_all(inner.as_bytes())?;
+        }
+        self.w.write_all(b"\n}\n")?;
+        self.w.flush()?;
+        Ok(self.w)
+    }
+}
+
 /// Compact JSON with rounded floats.
 struct CompactRounding;
 

@@ -2,11 +2,16 @@
 //! N, S and P+S columns of Tables 3.1 and 4.1).
 
 use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
 
 /// How candidate finger (locator or pin) positions are generated. Every
 /// mode returns the same solutions; they differ in how many candidates
 /// reach the final checks.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum Pruning {
     /// N: every grid position.
     None,
@@ -14,7 +19,9 @@ pub enum Pruning {
     /// between the (projected) faces.
     Shells,
     /// P+S: shells between the *sub-faces* that can take part in an
-    /// equilibrium (LP feasibility and polytope projection, §3.4.1).
+    /// equilibrium (LP feasibility and polytope projection, §3.4.1). The
+    /// default.
+    #[default]
     Full,
 }
 
@@ -31,6 +38,34 @@ impl Pruning {
             Pruning::None => "none",
             Pruning::Shells => "shells",
             Pruning::Full => "full",
+        }
+    }
+}
+
+impl fmt::Display for Pruning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Pruning {
+    type Err = String;
+    /// Parse a CLI name (`none`, `shells`, `full`; also `N`, `S`, `P+S`).
+    ///
+    /// ```
+    /// use ics_core::Pruning;
+    /// assert_eq!("shells".parse::<Pruning>(), Ok(Pruning::Shells));
+    /// assert_eq!("P+S".parse::<Pruning>(), Ok(Pruning::Full));
+    /// assert!("fast".parse::<Pruning>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "none" | "n" => Ok(Pruning::None),
+            "shells" | "s" => Ok(Pruning::Shells),
+            "full" | "p+s" => Ok(Pruning::Full),
+            _ => Err(format!(
+                "unknown pruning mode '{s}': expected none (N), shells (S) or full (P+S)"
+            )),
         }
     }
 }

@@ -29,7 +29,9 @@ use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Counts reported with a grasp enumeration.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema,
+)]
 pub struct GraspCounts {
     /// All (bottom face, pin-face triple) combinations.
     pub quadruples_total: u64,
@@ -77,7 +79,19 @@ pub fn enumerate_grasps(
     pruning: Pruning,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<GraspSet, GripperError> {
-    params.validate()?;
+    let mut grasps = Vec::new();
+    let counts = for_each_grasp(part, params, pruning, progress, &mut |g| grasps.push(g))?;
+    Ok(GraspSet {
+        params: *params,
+        pruning,
+        counts,
+        grasps,
+    })
+}
+
+/// The (bottom face, pin-face triple) combinations of step 1 of §4.3.2
+/// whose normals positively span R³, and the number of all combinations.
+pub fn face_quadruples(part: &ConvexPolyhedron, params: &GripperParams) -> (Vec<Quadruple>, u64) {
     let nf = part.face_count();
     let mut quads = Vec::new();
     let mut total = 0u64;
@@ -99,31 +113,53 @@ pub fn enumerate_grasps(
             }
         }
     }
-    let done = AtomicUsize::new(0);
-    let results: Vec<(Vec<Grasp>, GraspCounts)> = quads
-        .par_iter()
-        .map(|q| {
-            let r = grasps_of_quadruple(part, q, params, pruning);
-            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-            r
-        })
-        .collect();
+    (quads, total)
+}
+
+/// [`enumerate_grasps`] as a stream: every grasp is passed to `emit`, in
+/// the same order, as soon as its batch of quadruples is done, so memory
+/// stays bounded by one batch whatever the grid (thesis §4.3.2). `progress`
+/// receives the number of face quadruples done.
+///
+/// ```
+/// use ics_gripper::{for_each_grasp, GripperParams, Pruning};
+/// let tet = ics_core::shapes::regular_tetrahedron(4.0);
+/// let mut n = 0;
+/// let c = for_each_grasp(&tet, &GripperParams::default(), Pruning::Full, &|_| {}, &mut |_| n += 1).unwrap();
+/// assert_eq!(c.grasps, n as u64);
+/// assert!(n > 0);
+/// ```
+pub fn for_each_grasp(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    pruning: Pruning,
+    progress: &(dyn Fn(usize) + Sync),
+    emit: &mut dyn FnMut(Grasp),
+) -> Result<GraspCounts, GripperError> {
+    params.validate()?;
+    let (quads, total) = face_quadruples(part, params);
     let mut counts = GraspCounts {
         quadruples_total: total,
         face_quadruples: quads.len() as u64,
         ..Default::default()
     };
-    let mut grasps = Vec::new();
-    for (g, c) in results {
-        counts += c;
-        grasps.extend(g);
+    let done = AtomicUsize::new(0);
+    let batch = 4 * rayon::current_num_threads().max(1);
+    for chunk in quads.chunks(batch) {
+        let results: Vec<(Vec<Grasp>, GraspCounts)> = chunk
+            .par_iter()
+            .map(|q| {
+                let r = grasps_of_quadruple(part, q, params, pruning);
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                r
+            })
+            .collect();
+        for (g, c) in results {
+            counts += c;
+            g.into_iter().for_each(&mut *emit);
+        }
     }
-    Ok(GraspSet {
-        params: *params,
-        pruning,
-        counts,
-        grasps,
-    })
+    Ok(counts)
 }
 
 /// Candidate pin positions and the final checks for one quadruple.

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 /// bottom-face weights checked). Lengths are in the part's units; the
 /// gripper frame has x along grid columns, y along rows, z up from the
 /// bottom plate.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Grasp {
     /// The face resting on the bottom plate.
     pub bottom_face: usize,
@@ -17,6 +17,7 @@ pub struct Grasp {
     /// prototype, §4.4.2.1).
     pub pins: [[i64; 3]; 3],
     /// Pin tip (sphere centre) positions.
+    #[schemars(with = "[[f64; 3]; 3]")]
     pub pin_tips: [Point3; 3],
     /// Jaw separation δ₀: the tip of a pin with height index 0 is at z = δ₀.
     pub jaw_separation: Real,
@@ -27,6 +28,7 @@ pub struct Grasp {
     /// `(x, y)`: the position of the object frame's origin.
     pub object_xy: [Real; 2],
     /// Contact points on the part's surface (gripper frame).
+    #[schemars(with = "[[f64; 3]; 3]")]
     pub contacts: [Point3; 3],
     /// Equilibrium weights: the three pins, then one per bottom-face
     /// vertex (in the face's vertex order); they sum to 1.

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 /// Defaults (grid 5, heights 10, pitch 1, height step 1, pin radius 0.25)
 /// suit the built-in solids, which are about 4 pitches across; heights are
 /// integer multiples of the pitch, as in the thesis.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct GripperParams {
     /// K: the plate has K × K holes.
     pub grid: usize,
@@ -24,7 +24,9 @@ pub struct GripperParams {
     pub height_step: Real,
     /// Radius of a pin's spherical tip.
     pub pin_radius: Real,
-    /// Numerical tolerances.
+    /// Numerical tolerances (not part of the output).
+    #[serde(skip, default)]
+    #[schemars(skip)]
     pub tol: Tolerances,
 }
 
@@ -67,6 +69,13 @@ impl GripperParams {
             return bad(format!(
                 "pin radius must be non-negative, got {}",
                 self.pin_radius
+            ));
+        }
+        if 2.0 * self.pin_radius >= self.pitch {
+            return bad(format!(
+                "pin radius {} does not fit the hole pitch {}: pins in neighbouring holes would overlap \
+                 (the radius must be less than half the pitch)",
+                self.pin_radius, self.pitch
             ));
         }
         Ok(())

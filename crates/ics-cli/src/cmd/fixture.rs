@@ -2,8 +2,8 @@
 //! on the two-plate modular device (thesis ch. 3).
 
 use crate::bad_input;
-use crate::cmd::grasp::{part_json, PruningArg};
 use crate::json::{num, p3};
+use crate::legacy::{part_json, PruningArg};
 use crate::progress::Progress;
 use clap::{Args, ValueEnum};
 use ics_fixture::enumerate::{physical_heights, plate_levels};
@@ -91,7 +91,7 @@ pub struct FixtureArgs {
     #[arg(long = "type", value_enum, default_value = "both")]
     pub kind: TypeArg,
     /// Candidate pruning: none (N), shells (S) or full (P+S); all give the same fixtures
-    #[arg(long, value_enum, default_value = "full")]
+    #[arg(long, default_value_t = PruningArg::default())]
     pub pruning: PruningArg,
     /// Print only the counts (no fixture list; nothing is kept in memory)
     #[arg(long)]
@@ -244,7 +244,7 @@ pub fn run(a: FixtureArgs) -> anyhow::Result<()> {
         bad_input!("--limit must be at least 1");
     }
     let types: TypeSelection = a.kind.into();
-    let pruning: Pruning = a.pruning.into();
+    let pruning: Pruning = a.pruning;
     if let Some(dir) = &a.svg {
         if let Err(e) = std::fs::create_dir_all(dir) {
             bad_input!("--svg {}: cannot create the folder: {e}", dir.display());

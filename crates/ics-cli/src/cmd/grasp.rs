@@ -1,73 +1,26 @@
 //! `ics grasp`: every immobilizing grasp of the pin-array gripper (§4.3).
+//!
+//! Grasps are streamed: the JSON document, the JSONL file and the SVG
+//! folder are written while the enumeration runs, so memory stays bounded
+//! whatever the grid.
 
-use crate::bad_input;
-use crate::json::{num, p3};
+use crate::opts::{GripperOpts, QuietOpt};
+use crate::out::{stdout_error, JsonlSink, OutDir};
+use crate::outln;
 use crate::progress::Progress;
-use clap::{Args, ValueEnum};
+use clap::Args;
 use ics_core::geometry::ConvexPolyhedron;
-use ics_gripper::{enumerate_grasps, Grasp, GraspSet, GripperParams, Pruning};
-use serde_json::{json, Value};
+use ics_core::output::JsonArrayStream;
+use ics_core::report::PartReport;
+use ics_core::Pruning;
+use ics_gripper::{
+    face_quadruples, for_each_grasp, Grasp, GraspCounts, GraspEntry, GraspIcs, GraspIcsSummary,
+    GripperParams,
+};
+use serde::Serialize;
+use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
-
-/// Pruning mode names on the command line.
-#[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum PruningArg {
-    /// N: every grid position (no pruning)
-    None,
-    /// S: circular shells from face distances
-    Shells,
-    /// P+S: equilibrium sub-faces (LP + projection), then shells
-    Full,
-}
-
-impl From<PruningArg> for Pruning {
-    fn from(p: PruningArg) -> Self {
-        match p {
-            PruningArg::None => Pruning::None,
-            PruningArg::Shells => Pruning::Shells,
-            PruningArg::Full => Pruning::Full,
-        }
-    }
-}
-
-/// Gripper options shared by `grasp` and `manipulate`.
-#[derive(Args, Debug, Clone)]
-pub struct GripperOpts {
-    /// K: the top plate has K×K pin holes
-    #[arg(long, default_value_t = 5)]
-    pub grid: usize,
-    /// H: number of discrete pin heights
-    #[arg(long, default_value_t = 10)]
-    pub heights: usize,
-    /// Hole spacing, in the part's units
-    #[arg(long, default_value_t = 1.0)]
-    pub pitch: f64,
-    /// Height increment of a pin, in the part's units
-    #[arg(long, default_value_t = 1.0)]
-    pub height_step: f64,
-    /// Radius of the spherical pin tips, in the part's units
-    #[arg(long, default_value_t = 0.25)]
-    pub pin_radius: f64,
-}
-
-impl GripperOpts {
-    /// Validated gripper parameters.
-    pub fn params(&self) -> anyhow::Result<GripperParams> {
-        let p = GripperParams {
-            grid: self.grid,
-            heights: self.heights,
-            pitch: self.pitch,
-            height_step: self.height_step,
-            pin_radius: self.pin_radius,
-            ..Default::default()
-        };
-        if let Err(e) = p.validate() {
-            bad_input!("{e}");
-        }
-        Ok(p)
-    }
-}
 
 /// Arguments of `ics grasp`.
 #[derive(Args, Debug)]
@@ -77,186 +30,229 @@ pub struct GraspArgs {
     #[command(flatten)]
     pub gripper: GripperOpts,
     /// Candidate pruning: none (N), shells (S) or full (P+S); all give the same grasps
-    #[arg(long, value_enum, default_value = "full")]
-    pub pruning: PruningArg,
-    /// Print JSON (documented in docs/json.md)
+    #[arg(long, default_value_t = Pruning::default())]
+    pub pruning: Pruning,
+    /// Print JSON (documented in docs/json.md), streamed as grasps are found
     #[arg(long)]
     pub json: bool,
-    /// Write a top-view SVG and a contact-sinusoid plot per grasp into DIR
+    /// Also write every grasp as one JSON object per line into FILE
+    #[arg(long, value_name = "FILE")]
+    pub jsonl: Option<PathBuf>,
+    /// Only count the grasps (no list)
+    #[arg(long)]
+    pub count_only: bool,
+    /// Write a top-view SVG and a contact-sinusoid plot per grasp into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
     /// Add the maximum ICS opening δ* and its orientation range to each grasp (§4.4)
     #[arg(long)]
     pub with_ics: bool,
-    /// No progress bar
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub quiet: QuietOpt,
 }
 
-/// Run the planner with a progress bar.
-pub fn plan(
-    part: &ConvexPolyhedron,
-    params: &GripperParams,
+/// The keys before the `grasps` array.
+#[derive(Serialize)]
+struct Head<'a> {
+    part: &'a PartReport,
+    gripper: &'a GripperParams,
     pruning: Pruning,
-    quiet: bool,
-) -> anyhow::Result<(GraspSet, f64)> {
-    let bar = Progress::new(
-        part.face_count() as u64 * part.face_count().saturating_sub(1).pow(3) as u64 / 6,
-        "grasps",
-        quiet,
-    );
-    let t = Instant::now();
-    let set = enumerate_grasps(part, params, pruning, &|n| bar.set(n as u64))?;
-    bar.finish();
-    Ok((set, t.elapsed().as_secs_f64()))
 }
 
-/// The JSON of one grasp.
-pub fn grasp_json(g: &Grasp) -> Value {
-    json!({
-        "bottom_face": g.bottom_face,
-        "pin_faces": g.pin_faces,
-        "pins": g.pins,
-        "pin_tips": g.pin_tips.iter().map(p3).collect::<Vec<_>>(),
-        "jaw_separation": num(g.jaw_separation),
-        "pose": ics_core::output::to_value(&g.pose).expect("a pose serializes"),
-        "contacts": g.contacts.iter().map(p3).collect::<Vec<_>>(),
-        "equilibrium_weights": g.equilibrium_weights.iter().map(|w| num(*w)).collect::<Vec<_>>(),
-        "immobility_margin": num(g.immobility_margin),
-    })
+/// The keys after it.
+#[derive(Serialize)]
+struct Tail {
+    counts: GraspCounts,
+    seconds: f64,
 }
 
-/// The `part` object of the gripper and fixture JSON.
-pub fn part_json(name: &str, s: &ConvexPolyhedron) -> Value {
-    json!({
-        "name": name,
-        "vertices": s.vertices().iter().map(p3).collect::<Vec<_>>(),
-        "faces": s.faces(),
-    })
-}
-
-/// The `gripper` object.
-pub fn gripper_json(p: &GripperParams) -> Value {
-    json!({
-        "grid": p.grid,
-        "pitch": num(p.pitch),
-        "heights": p.heights,
-        "height_step": num(p.height_step),
-        "pin_radius": num(p.pin_radius),
-    })
-}
+/// Text rows printed without `--json`.
+const TEXT_ROWS: usize = 20;
 
 pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     let params = a.gripper.params()?;
     let (name, part) = ics_io::load_polyhedron(&a.part)?;
-    let pruning: Pruning = a.pruning.into();
-    let (set, secs) = plan(&part, &params, pruning, a.quiet || a.json)?;
-    let ics = a.with_ics.then(|| {
-        set.grasps
-            .iter()
-            .map(|g| ics_gripper::GraspIcs::new(&part, g, &params))
-            .collect::<Vec<_>>()
-    });
-    if let Some(dir) = &a.svg {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
-        for (i, g) in set.grasps.iter().enumerate() {
-            let title = format!(
-                "{name}: grasp {i} (bottom {}, pins on {:?})",
-                g.bottom_face, g.pin_faces
+    // Output paths are checked before any computing.
+    let mut svg = a.svg.as_deref().map(OutDir::prepare).transpose()?;
+    let mut jsonl = a.jsonl.as_deref().map(JsonlSink::prepare).transpose()?;
+    let report_part = PartReport::polyhedron(&name, &part);
+    let (quads, _) = face_quadruples(&part, &params);
+    let bar = Progress::new(quads.len() as u64, "grasps", a.quiet.quiet);
+
+    let stdout = std::io::stdout();
+    let mut stream = if a.json && !a.count_only {
+        let head = Head {
+            part: &report_part,
+            gripper: &params,
+            pruning: a.pruning,
+        };
+        let w = std::io::BufWriter::with_capacity(1 << 16, stdout.lock());
+        Some(JsonArrayStream::begin(w, "grasp", &head, "grasps").map_err(stdout_error)?)
+    } else {
+        None
+    };
+    let mut rows: Vec<Grasp> = Vec::new();
+    let mut failure: Option<anyhow::Error> = None;
+    let mut index = 0usize;
+    let t = Instant::now();
+    let counts = for_each_grasp(
+        &part,
+        &params,
+        a.pruning,
+        &|n| bar.set(n as u64),
+        &mut |g| {
+            if failure.is_some() {
+                return;
+            }
+            let r = emit(
+                &part,
+                &params,
+                &g,
+                index,
+                a.with_ics,
+                stream.as_mut(),
+                jsonl.as_mut(),
+                svg.as_mut(),
             );
-            std::fs::write(
-                dir.join(format!("grasp-{i:04}.svg")),
-                ics_viz::gripper::grasp_top_view(&part, g, &params, &title),
-            )?;
-            let sin = ics_gripper::grasp_sinusoid(&part, g, &params);
-            let ds = ics
-                .as_ref()
-                .and_then(|v| v[i].as_ref().map(|r| r.delta_star));
-            std::fs::write(
-                dir.join(format!("sinusoid-{i:04}.svg")),
-                ics_viz::gripper::sinusoid_plot(
-                    &sin,
-                    &[],
-                    ds,
-                    &format!("grasp {i}: contact sinusoid (Fig. 4.8)"),
-                ),
-            )?;
-        }
+            if let Err(e) = r {
+                failure = Some(e);
+            }
+            if !a.json && rows.len() < TEXT_ROWS {
+                rows.push(g);
+            }
+            index += 1;
+        },
+    )?;
+    let secs = t.elapsed().as_secs_f64();
+    bar.finish();
+    if let Some(e) = failure {
+        return Err(e);
     }
-    let c = set.counts;
-    if a.json {
-        let grasps: Vec<Value> = set
-            .grasps
-            .iter()
-            .enumerate()
-            .map(|(i, g)| {
-                let mut v = grasp_json(g);
-                if let Some(ics) = &ics {
-                    match &ics[i] {
-                        Some(r) => {
-                            v["delta_star"] = num(r.delta_star);
-                            v["theta_range"] = json!([num(r.theta_range.0), num(r.theta_range.1)]);
-                        }
-                        None => {
-                            v["delta_star"] = Value::Null;
-                            v["theta_range"] = Value::Null;
-                        }
-                    }
-                }
-                v
-            })
-            .collect();
-        crate::json::print(&json!({
-            "part": part_json(&name, &part),
-            "gripper": gripper_json(&params),
-            "pruning": pruning.name(),
-            "counts": {
-                "face_quadruples": c.face_quadruples,
-                "candidates": c.candidates,
-                "grasps": c.grasps,
-                "quadruples_total": c.quadruples_total,
-                "height_candidates": c.height_candidates,
-            },
-            "seconds": num(secs),
-            "grasps": grasps,
-        }));
+    if let Some(s) = jsonl.take() {
+        s.commit()?;
+    }
+    if let Some(d) = svg.take() {
+        d.commit()?;
+    }
+    let tail = Tail {
+        counts,
+        seconds: secs,
+    };
+    if let Some(s) = stream.take() {
+        s.end(&tail).map_err(stdout_error)?;
         return Ok(());
     }
-    println!(
-        "{name}: {} immobilizing grasps on a {}x{} grid with {} heights ({} pruning: {} face quadruples, {} candidates, {:.3} s)",
+    if a.json {
+        // --count-only --json: the document without the list.
+        let report = ics_gripper::GraspReport {
+            part: report_part,
+            gripper: params,
+            pruning: a.pruning,
+            grasps: None,
+            counts,
+            seconds: secs,
+        };
+        return crate::out::print_json("grasp", &report);
+    }
+    print_text(&name, &params, a.pruning, &counts, secs, &rows)?;
+    if let Some(dir) = &a.svg {
+        outln!(
+            "wrote {} grasp pictures to {}",
+            2 * counts.grasps,
+            dir.display()
+        )?;
+    }
+    Ok(())
+}
+
+/// Write one grasp to every requested output.
+#[allow(clippy::too_many_arguments)]
+fn emit<W: Write>(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    g: &Grasp,
+    index: usize,
+    with_ics: bool,
+    stream: Option<&mut JsonArrayStream<W>>,
+    jsonl: Option<&mut JsonlSink>,
+    svg: Option<&mut OutDir>,
+) -> anyhow::Result<()> {
+    let ics = (with_ics || svg.is_some())
+        .then(|| GraspIcs::new(part, g, params))
+        .flatten();
+    let entry = GraspEntry {
+        grasp: g.clone(),
+        ics: with_ics.then(|| GraspIcsSummary::of(ics.as_ref())),
+    };
+    if let Some(s) = stream {
+        s.item(&entry).map_err(stdout_error)?;
+    }
+    if let Some(s) = jsonl {
+        s.write(&entry)?;
+    }
+    if let Some(dir) = svg {
+        let title = format!(
+            "grasp {index} (bottom {}, pins on {:?})",
+            g.bottom_face, g.pin_faces
+        );
+        dir.write(
+            &format!("grasp-{index:04}.svg"),
+            ics_viz::gripper::grasp_top_view(part, g, params, &title),
+        )?;
+        let sin = ics_gripper::grasp_sinusoid(part, g, params);
+        dir.write(
+            &format!("sinusoid-{index:04}.svg"),
+            ics_viz::gripper::sinusoid_plot(
+                &sin,
+                &[],
+                ics.as_ref().map(|r| r.delta_star),
+                &format!("grasp {index}: contact sinusoid (Fig. 4.8)"),
+            ),
+        )?;
+    }
+    Ok(())
+}
+
+fn print_text(
+    name: &str,
+    params: &GripperParams,
+    pruning: Pruning,
+    c: &GraspCounts,
+    secs: f64,
+    rows: &[Grasp],
+) -> anyhow::Result<()> {
+    outln!(
+        "{}: {} immobilizing grasps on a {}x{} grid with {} heights ({} pruning: {} face quadruples, {} candidates, {:.3} s)",
+        crate::text::printable(name),
         c.grasps,
         params.grid,
         params.grid,
         params.heights,
-        pruning.name(),
+        pruning,
         c.face_quadruples,
         c.candidates,
         secs
-    );
-    if !set.grasps.is_empty() {
-        println!("  #   bottom  pin faces    pins [col,row,height]                   jaw sep.    theta   margin");
-        for (i, g) in set.grasps.iter().enumerate().take(20) {
-            println!(
-                "{i:>4}  {:>5}   {:<11}  {:<38}  {:>8.4}  {:>7.4}  {:>7.4}",
-                g.bottom_face,
-                format!("{:?}", g.pin_faces),
-                format!("{:?}", g.pins),
-                g.jaw_separation,
-                g.theta,
-                g.immobility_margin
-            );
-        }
-        if set.grasps.len() > 20 {
-            println!("  ... {} more (use --json for all)", set.grasps.len() - 20);
-        }
+    )?;
+    if rows.is_empty() {
+        return Ok(());
     }
-    if let Some(dir) = &a.svg {
-        println!(
-            "wrote {} grasp pictures to {}",
-            set.grasps.len(),
-            dir.display()
-        );
+    outln!("  #   bottom  pin faces    pins [col,row,height]                   jaw sep.    theta   margin")?;
+    for (i, g) in rows.iter().enumerate() {
+        outln!(
+            "{i:>4}  {:>5}   {:<11}  {:<38}  {:>8.4}  {:>7.4}  {:>7.4}",
+            g.bottom_face,
+            format!("{:?}", g.pin_faces),
+            format!("{:?}", g.pins),
+            g.jaw_separation,
+            g.theta,
+            g.immobility_margin
+        )?;
+    }
+    if c.grasps as usize > rows.len() {
+        outln!(
+            "  ... {} more (use --json or --jsonl FILE for all)",
+            c.grasps as usize - rows.len()
+        )?;
     }
     Ok(())
 }

@@ -2,8 +2,9 @@
 //! (thesis §4.4).
 
 use crate::bad_input;
-use crate::cmd::grasp::{gripper_json, part_json, plan, GripperOpts};
 use crate::json::{m3, num, v3};
+use crate::legacy::{gripper_json, part_json, plan};
+use crate::opts::GripperOpts;
 use clap::Args;
 use ics_core::math::{Real, Vector3};
 use ics_gripper::{CaptureGraph, EdgeMethod, Pruning};

@@ -1,7 +1,7 @@
 //! Demo section: modular fixtures (ch. 3).
 
 use crate::cmd::fixture::{counts_json, device_json, fixture_json};
-use crate::cmd::grasp::part_json;
+use crate::legacy::part_json;
 use crate::report::{figure, table, Report, Section};
 use ics_fixture::verify::{probe_motions, verify_fixture};
 use ics_fixture::{

@@ -1,9 +1,10 @@
 //! Demo section: the pin-array gripper (§4.3).
 
-use crate::cmd::grasp::{grasp_json, gripper_json, part_json};
 use crate::report::{figure, table, Report, Section};
-use ics_gripper::{enumerate_grasps, grasp_sinusoid, GripperParams, Pruning};
-use serde_json::json;
+use ics_core::report::PartReport;
+use ics_gripper::{
+    enumerate_grasps, grasp_sinusoid, GraspEntry, GraspReport, GripperParams, Pruning,
+};
 use std::time::Instant;
 
 pub fn section(r: &mut Report) -> anyhow::Result<()> {
@@ -17,7 +18,8 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         for mode in Pruning::ALL {
             let t = Instant::now();
             let s = enumerate_grasps(&part, &params, mode, &|_| {})?;
-            counts.push((s.counts, t.elapsed().as_secs_f64()));
+            let secs = t.elapsed().as_secs_f64();
+            counts.push((s.counts, secs));
             if mode == Pruning::Full {
                 let best = s
                     .grasps
@@ -65,16 +67,23 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                     figs.push_str(&figure(&f3, &format!("grasp {i}: contact sinusoid δ = A cos(θ − α) + B; the minimum is the immobilizing configuration (Fig. 4.8)")));
                 }
                 let file = format!("gripper/{name}-grasps.json");
-                r.write_json(
-                    &file,
-                    &json!({
-                        "part": part_json(name, &part),
-                        "gripper": gripper_json(&params),
-                        "pruning": "full",
-                        "counts": {"face_quadruples": s.counts.face_quadruples, "candidates": s.counts.candidates, "grasps": s.counts.grasps},
-                        "grasps": s.grasps.iter().map(grasp_json).collect::<Vec<_>>(),
-                    }),
-                )?;
+                let report = GraspReport {
+                    part: PartReport::polyhedron(name, &part),
+                    gripper: params,
+                    pruning: mode,
+                    grasps: Some(
+                        s.grasps
+                            .iter()
+                            .map(|g| GraspEntry {
+                                grasp: g.clone(),
+                                ics: None,
+                            })
+                            .collect(),
+                    ),
+                    counts: s.counts,
+                    seconds: secs,
+                };
+                r.write_doc(&file, "grasp", &report)?;
                 html.push_str(&format!("<h3>{name}</h3><p>{} grasps (<a href=\"{file}\">{file}</a>, the output of <code>ics grasp {name} --json</code>).</p>{figs}\n", s.grasps.len()));
             }
         }

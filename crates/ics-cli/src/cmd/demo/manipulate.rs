@@ -1,8 +1,8 @@
 //! Demo section: in-hand manipulation with the gripper (§4.4).
 
-use crate::cmd::grasp::{gripper_json, part_json};
 use crate::cmd::manipulate::{config_json, step_json};
 use crate::json::num;
+use crate::legacy::{gripper_json, part_json};
 use crate::report::{figure, table, Report, Section};
 use ics_gripper::{
     enumerate_grasps, CaptureGraph, CriticalKind, EdgeMethod, GripperParams, Pruning,

@@ -17,7 +17,7 @@ use std::time::Instant;
 /// Arguments of `ics demo`.
 #[derive(Args, Debug)]
 pub struct DemoArgs {
-    /// Output folder (replaced if it exists)
+    /// Output folder (replaced only if an earlier report wrote it)
     #[arg(long, default_value = "ics-report")]
     pub out: PathBuf,
     /// Do not print progress

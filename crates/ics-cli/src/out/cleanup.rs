@@ -1,0 +1,45 @@
+//! Temporary paths to remove when the process is interrupted.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+static TEMPS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Remember a temporary file or folder.
+pub(crate) fn register(p: &Path) {
+    if let Ok(mut v) = TEMPS.lock() {
+        v.push(p.to_path_buf());
+    }
+}
+
+/// Forget a temporary path (it was renamed into place or removed).
+pub(crate) fn forget(p: &Path) {
+    if let Ok(mut v) = TEMPS.lock() {
+        v.retain(|q| q != p);
+    }
+}
+
+/// Remove every registered temporary path.
+pub(crate) fn remove_all() {
+    let paths = match TEMPS.lock() {
+        Ok(mut v) => std::mem::take(&mut *v),
+        Err(_) => return,
+    };
+    for p in paths {
+        if p.is_dir() {
+            let _ = std::fs::remove_dir_all(&p);
+        } else {
+            let _ = std::fs::remove_file(&p);
+        }
+    }
+}
+
+/// On SIGINT, SIGTERM or SIGHUP: remove the temporary files and exit with
+/// 128 + 2 (the shell's code for an interrupted command).
+pub fn install_signal_handlers() {
+    let _ = ctrlc::set_handler(|| {
+        remove_all();
+        eprintln!("ics: interrupted; temporary files removed");
+        std::process::exit(130);
+    });
+}
