@@ -13,6 +13,7 @@ mod opts;
 mod out;
 mod progress;
 mod report;
+mod schema;
 mod text;
 
 use clap::{Parser, Subcommand};
@@ -22,6 +23,9 @@ use clap::{Parser, Subcommand};
 #[derive(Parser, Debug)]
 #[command(name = "ics", version, about, long_about = None, propagate_version = true)]
 struct Cli {
+    /// Refuse part, obstacle and case files larger than BYTES (default 1 GiB)
+    #[arg(long, global = true, value_name = "BYTES", default_value_t = ics_io::limits::DEFAULT_MAX_FILE_BYTES)]
+    max_file_size: u64,
     #[command(subcommand)]
     command: Command,
 }
@@ -47,9 +51,12 @@ enum Command {
     Bench(cmd::bench::BenchCommand),
     /// Run every capability on the built-in parts and write an HTML report
     Demo(cmd::demo::DemoArgs),
+    /// Print or write the JSON Schemas of the commands' output (docs/schema/)
+    Schema(cmd::schema::SchemaArgs),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
+    ics_io::limits::set_max_file_bytes(cli.max_file_size);
     match cli.command {
         Command::Part(c) => cmd::part::run(c),
         Command::Mobility(a) => cmd::mobility::run(a),
@@ -59,6 +66,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Robots(c) => cmd::robots::run(c),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
+        Command::Schema(a) => cmd::schema::run(a),
     }
 }
 

@@ -100,6 +100,55 @@ pub enum GeometryError {
     /// A polygon's vertices are not in counter-clockwise order.
     #[error("the polygon's vertices are not in counter-clockwise order")]
     Clockwise,
+    /// A polygon's boundary crosses itself (a bowtie).
+    #[error("the polygon is self-intersecting: edges {a} and {b} cross")]
+    SelfIntersecting {
+        /// First edge (edge k runs from vertex k to vertex k + 1).
+        a: usize,
+        /// Second edge.
+        b: usize,
+    },
+    /// A polygon vertex lies on the line through its neighbours.
+    #[error("vertex {vertex} is collinear with its neighbours (it lies {} from the line through them); remove it", length(*distance))]
+    CollinearVertex {
+        /// The vertex.
+        vertex: usize,
+        /// Its distance from the line through its neighbours.
+        distance: f64,
+    },
+    /// All vertices lie on one line (or coincide).
+    #[error("the polygon has zero area (all its vertices lie on one line)")]
+    ZeroArea,
+    /// The faces do not form a locally convex closed surface of genus 0
+    /// (a vertex whose faces wind around it more than once, several
+    /// components, or a surface with handles).
+    #[error("the part is not convex: {reason}")]
+    NotConvexSurface {
+        /// What is wrong.
+        reason: String,
+    },
+    /// A coordinate is outside the accepted range (docs/json.md).
+    #[error("vertex {index} has a coordinate {value:e} outside the accepted range |x| ≤ 1e70")]
+    OutOfRange {
+        /// The vertex.
+        index: usize,
+        /// The coordinate.
+        value: f64,
+    },
+    /// The part is smaller than the accepted range.
+    #[error("the part is {size:e} across, below the accepted size 1e-70")]
+    SizeOutOfRange {
+        /// The part's size (bounding-box diagonal).
+        size: f64,
+    },
+    /// The part is too small for the precision of its coordinates.
+    #[error("the part is {size:e} across but lies {offset:e} from the origin: coordinates that far out carry too few digits for it (the size must be at least 1e-9 of the distance); move it nearer the origin")]
+    TooFarOut {
+        /// The part's size (bounding-box diagonal).
+        size: f64,
+        /// Its largest coordinate.
+        offset: f64,
+    },
     /// A vertex is not used by any face.
     #[error("vertex {index} is not used by any face")]
     UnusedVertex {

@@ -40,13 +40,24 @@ pub fn round12(x: Real) -> Real {
     if x == 0.0 || !x.is_finite() {
         return if x == 0.0 { 0.0 } else { x };
     }
-    let e = x.abs().log10().floor() as i32;
+    let a = x.abs();
+    // The decimal exponent e with 10^e ≤ |x| < 10^(e+1), from a table in
+    // the common range (no logarithm), else from log10.
+    let e = if (1e-10..1e12).contains(&a) {
+        let mut e = -10i32;
+        while e < 11 && a >= POW10[(e + 1 + 22) as usize] {
+            e += 1;
+        }
+        e
+    } else {
+        a.log10().floor() as i32
+    };
     let digits = 11 - e;
     let r = if (0..=22).contains(&digits) {
-        let p = 10f64.powi(digits);
+        let p = POW10[(digits + 22) as usize];
         (x * p).round() / p
     } else if (-22..0).contains(&digits) {
-        let p = 10f64.powi(-digits);
+        let p = POW10[(22 - digits) as usize];
         (x / p).round() * p
     } else {
         // Tiny or huge: let the formatter do the decimal rounding.
@@ -58,6 +69,14 @@ pub fn round12(x: Real) -> Real {
         r
     }
 }
+
+/// `POW10[k] = 10^(k − 22)` for k in 0..=44 (exact for non-negative
+/// exponents up to 22).
+const POW10: [f64; 45] = [
+    1e-22, 1e-21, 1e-20, 1e-19, 1e-18, 1e-17, 1e-16, 1e-15, 1e-14, 1e-13, 1e-12, 1e-11, 1e-10,
+    1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+    1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
 
 /// A result document: `{"schema_version", "command", ...the result's keys}`.
 ///
@@ -226,8 +245,13 @@ struct PrettyRounding {
 
 impl PrettyRounding {
     fn indent<W: ?Sized + Write>(&self, w: &mut W) -> io::Result<()> {
-        for _ in 0..self.stack.len() {
-            w.write_all(b"  ")?;
+        const SPACES: &[u8; 64] =
+            b"                                                                ";
+        let mut n = 2 * self.stack.len();
+        while n > 0 {
+            let k = n.min(SPACES.len());
+            w.write_all(&SPACES[..k])?;
+            n -= k;
         }
         Ok(())
     }

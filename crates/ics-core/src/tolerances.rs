@@ -7,13 +7,14 @@ use serde::{Deserialize, Serialize};
 /// The numerical tolerances used by geometric predicates and solvers.
 ///
 /// Lengths are *relative*: predicates multiply [`Tolerances::length`] by the
-/// scale of the part (its diameter, at least 1) via [`Tolerances::length_at`].
+/// scale of the part (its size) via [`Tolerances::length_at`], so a part in
+/// micrometres, millimetres or metres is treated the same.
 ///
 /// ```
 /// use ics_core::Tolerances;
 /// let t = Tolerances::default();
 /// assert_eq!(t.length_at(100.0), 100.0 * t.length);
-/// assert_eq!(t.length_at(0.01), t.length);
+/// assert_eq!(t.length_at(2e-5), 2e-5 * t.length);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tolerances {
@@ -49,8 +50,8 @@ impl Default for Tolerances {
 
 impl Tolerances {
     /// The absolute length tolerance for a part of the given scale
-    /// (`length × max(scale, 1)`).
+    /// (`length × scale`).
     pub fn length_at(&self, scale: Real) -> Real {
-        self.length * scale.abs().max(1.0)
+        self.length * scale.abs()
     }
 }

@@ -4,7 +4,8 @@ use crate::grasp::Grasp;
 use crate::{GraspCounts, GraspIcs, GripperParams, Pruning};
 use ics_core::report::PartReport;
 use schemars::JsonSchema;
-use serde::{Deserialize, Serialize};
+use serde::ser::SerializeStruct;
+use serde::{Deserialize, Serialize, Serializer};
 
 /// δ* and the orientation range of a grasp's maximum ICS region (thesis
 /// §4.4.1.3), added by `ics grasp --with-ics`. Both are `null` when no
@@ -35,7 +36,10 @@ impl GraspIcsSummary {
 }
 
 /// One listed grasp: the [`Grasp`] and, with `--with-ics`, its ICS summary.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+/// Serialized by hand (the same keys as the derived form, which the schema
+/// describes) because `flatten` would make every grasp a map and the
+/// output several times slower.
+#[derive(Clone, Debug, PartialEq, Deserialize, JsonSchema)]
 pub struct GraspEntry {
     /// The grasp.
     #[serde(flatten)]
@@ -62,4 +66,75 @@ pub struct GraspReport {
     pub counts: GraspCounts,
     /// Wall-clock seconds of the enumeration (not reproducible).
     pub seconds: f64,
+}
+
+impl Serialize for GraspEntry {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let g = &self.grasp;
+        let n = 11 + if self.ics.is_some() { 2 } else { 0 };
+        let mut st = s.serialize_struct("GraspEntry", n)?;
+        st.serialize_field("bottom_face", &g.bottom_face)?;
+        st.serialize_field("pin_faces", &g.pin_faces)?;
+        st.serialize_field("pins", &g.pins)?;
+        st.serialize_field("pin_tips", &g.pin_tips)?;
+        st.serialize_field("jaw_separation", &g.jaw_separation)?;
+        st.serialize_field("pose", &g.pose)?;
+        st.serialize_field("theta", &g.theta)?;
+        st.serialize_field("object_xy", &g.object_xy)?;
+        st.serialize_field("contacts", &g.contacts)?;
+        st.serialize_field("equilibrium_weights", &g.equilibrium_weights)?;
+        st.serialize_field("immobility_margin", &g.immobility_margin)?;
+        if let Some(ics) = &self.ics {
+            st.serialize_field("delta_star", &ics.delta_star)?;
+            st.serialize_field("theta_range", &ics.theta_range)?;
+        }
+        st.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The hand-written serialization has exactly the keys, in the order,
+    /// of the derived `Grasp` plus the ICS summary.
+    #[test]
+    fn hand_serialization_matches_the_derived_fields() {
+        let tet = ics_core::shapes::regular_tetrahedron(4.0);
+        let p = GripperParams::default();
+        let g = crate::enumerate_grasps(&tet, &p, Pruning::Full, &|_| {})
+            .unwrap()
+            .grasps
+            .remove(0);
+        let derived = serde_json::to_value(&g).unwrap();
+        for ics in [
+            None,
+            Some(GraspIcsSummary::of(GraspIcs::new(&tet, &g, &p).as_ref())),
+        ] {
+            let e = GraspEntry {
+                grasp: g.clone(),
+                ics,
+            };
+            let v = serde_json::to_value(&e).unwrap();
+            let mut keys: Vec<&String> = derived.as_object().unwrap().keys().collect();
+            if ics.is_some() {
+                let d = String::from("delta_star");
+                let t = String::from("theta_range");
+                let mut k2: Vec<String> = keys.iter().map(|s| s.to_string()).collect();
+                k2.push(d);
+                k2.push(t);
+                let got: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+                assert_eq!(got, k2);
+            } else {
+                let got: Vec<&String> = v.as_object().unwrap().keys().collect();
+                keys.truncate(got.len());
+                assert_eq!(got, keys);
+            }
+            for (k, x) in derived.as_object().unwrap() {
+                assert_eq!(&v[k], x, "{k}");
+            }
+            let back: GraspEntry = serde_json::from_value(v).unwrap();
+            assert_eq!(back.grasp, g);
+        }
+    }
 }

@@ -14,6 +14,22 @@ pub enum IoError {
         /// The operating system's error.
         error: std::io::Error,
     },
+    /// The path names a folder.
+    #[error("{path}: is a folder, not a part file")]
+    Directory {
+        /// The path.
+        path: String,
+    },
+    /// The file is larger than the cap.
+    #[error("{path}: the file is {} — larger than the cap of {cap} bytes (raise it with --max-file-size BYTES)", size.map(|s| format!("{s} bytes")).unwrap_or_else(|| "longer than that".into()))]
+    TooBig {
+        /// The file.
+        path: String,
+        /// Its size, when known.
+        size: Option<u64>,
+        /// The cap.
+        cap: u64,
+    },
     /// The file is empty.
     #[error("{path}: the file is empty")]
     Empty {

@@ -158,9 +158,6 @@ pub fn parse_obstacles(bytes: &[u8], path: &str) -> Result<Vec<ConvexPolygon>, I
 /// Read an obstacle file.
 pub fn load_obstacles_file(path: &Path) -> Result<Vec<ConvexPolygon>, IoError> {
     let shown = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|error| IoError::Read {
-        path: shown.clone(),
-        error,
-    })?;
+    let bytes = crate::read_file(path)?;
     parse_obstacles(&bytes, &shown)
 }

@@ -19,13 +19,17 @@
 //! assert!(part.as_polyhedron().is_some());
 //! ```
 
+mod cases;
 mod error;
 mod json;
 pub mod library;
+pub mod limits;
 mod obj;
 mod off;
 mod stl;
+pub mod synth;
 
+pub use cases::{load_contact_case, parse_contact_case, ContactCase};
 pub use error::IoError;
 pub use json::{load_obstacles_file, parse_obstacles};
 
@@ -84,11 +88,29 @@ impl Part {
 }
 
 /// Load a part from a file, or a built-in part by name. A path that exists
-/// is read as a file; otherwise `spec` must be a built-in name.
+/// is read as a file; a built-in name is used when no such file exists;
+/// any other failure to look at the path (permission denied, a
+/// symbolic-link loop, a name too long) is reported as such.
 pub fn load_part(spec: &str) -> Result<Part, IoError> {
     let path = Path::new(spec);
-    if path.exists() {
-        return load_part_file(path);
+    match std::fs::metadata(path) {
+        Ok(_) => return load_part_file(path),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            // A dangling symbolic link is a file problem, not a name.
+            if std::fs::symlink_metadata(path).is_ok() {
+                return Err(IoError::Read {
+                    path: spec.to_string(),
+                    error: e,
+                });
+            }
+        }
+        Err(e) if library::builtin(spec).is_none() => {
+            return Err(IoError::Read {
+                path: spec.to_string(),
+                error: e,
+            })
+        }
+        Err(_) => {}
     }
     if let Some(p) = library::builtin(spec) {
         return Ok(p);
@@ -98,6 +120,20 @@ pub fn load_part(spec: &str) -> Result<Part, IoError> {
         name: spec.to_string(),
         known: library::names().join(", "),
         looks_like_file,
+    })
+}
+
+/// Read a whole input file under the size cap, with errors that name it.
+pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, IoError> {
+    let shown = path.display().to_string();
+    limits::read_capped(path).map_err(|f| match f {
+        limits::ReadFailure::Os(error) => IoError::Read { path: shown, error },
+        limits::ReadFailure::Directory => IoError::Directory { path: shown },
+        limits::ReadFailure::TooBig { size, cap } => IoError::TooBig {
+            path: shown,
+            size,
+            cap,
+        },
     })
 }
 
@@ -136,10 +172,7 @@ pub fn load_part_file(path: &Path) -> Result<Part, IoError> {
     if !matches!(ext.as_str(), "off" | "obj" | "stl" | "json") {
         return Err(IoError::UnknownFormat { path: shown, ext });
     }
-    let bytes = std::fs::read(path).map_err(|error| IoError::Read {
-        path: shown.clone(),
-        error,
-    })?;
+    let bytes = read_file(path)?;
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(IoError::Empty { path: shown });
     }

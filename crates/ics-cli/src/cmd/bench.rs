@@ -9,13 +9,17 @@ use std::time::Instant;
 #[derive(Subcommand, Debug)]
 pub enum BenchCommand {
     /// Table 4.1: grasps, candidates and run time per pruning mode, K = 3..7
-    Grasp(GraspBench),
+    Grasp(super::bench_grasp::GraspBench),
     /// §4.4.3: capture graph of the tetrahedron, dominance against all-pairs testing
     Manipulate(ManipulateBench),
     /// Table 3.1: fixture candidates per pruning mode, and complete enumerations, K = 3..6
     Fixture(super::bench_fixture::FixtureBench),
     /// §3.4.3: the eigen pose solver against homotopy continuation (and PHCpack with --phc)
     Pose(super::bench_fixture::PoseBench),
+    /// Loading real-size meshes: a 1M-triangle CAD-like STL (target < 5 s)
+    Load(super::bench_load::LoadBench),
+    /// Serialization throughput of the typed results (JSON and JSONL)
+    Output(super::bench_output::OutputBench),
 }
 
 /// Arguments of `ics bench manipulate`.
@@ -35,104 +39,20 @@ pub struct ManipulateBench {
     pub no_all_pairs: bool,
 }
 
-/// Arguments of `ics bench grasp`.
-#[derive(Args, Debug)]
-pub struct GraspBench {
-    /// Largest grid size
-    #[arg(long, default_value_t = 7)]
-    pub max_grid: usize,
-    /// Repetitions per measurement (the median is reported)
-    #[arg(long, default_value_t = 5)]
-    pub repeat: usize,
-    /// Scale the built-in parts by this factor (larger parts need larger grids)
-    #[arg(long, default_value_t = 1.0)]
-    pub scale: f64,
-}
-
 pub fn run(c: BenchCommand) -> anyhow::Result<()> {
     match c {
-        BenchCommand::Grasp(a) => grasp(a),
+        BenchCommand::Grasp(a) => super::bench_grasp::run(a),
         BenchCommand::Manipulate(a) => manipulate(a),
         BenchCommand::Fixture(a) => super::bench_fixture::fixture(a),
         BenchCommand::Pose(a) => super::bench_fixture::pose(a),
+        BenchCommand::Load(a) => super::bench_load::run(a),
+        BenchCommand::Output(a) => super::bench_output::run(a),
     }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     v[v.len() / 2]
-}
-
-fn grasp(a: GraspBench) -> anyhow::Result<()> {
-    if !(a.scale.is_finite() && a.scale > 0.0) {
-        crate::bad_input!("--scale must be positive");
-    }
-    println!(
-        "ics bench grasp: H = 10, default gripper (pitch 1, height step 1, pin radius 0.25), parts scaled by {}, median of {} runs, {} threads",
-        a.scale,
-        a.repeat,
-        rayon_threads()
-    );
-    println!();
-    println!("| part | K | solutions | cand. N | cand. S | cand. P+S | time N (ms) | time S (ms) | time P+S (ms) | N / P+S |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
-    let mut last_ratio = 0.0;
-    let mut last_full = 0.0;
-    for name in ["tetrahedron", "decahedron"] {
-        let (_, part) = ics_io::load_polyhedron(name)?;
-        let part = part.scaled(a.scale);
-        for k in 3..=a.max_grid.max(3) {
-            let p = GripperParams {
-                grid: k,
-                heights: 10,
-                ..Default::default()
-            };
-            let mut times = Vec::new();
-            let mut cands = Vec::new();
-            let mut sets = Vec::new();
-            for mode in Pruning::ALL {
-                let mut t = Vec::new();
-                let mut set = None;
-                for _ in 0..a.repeat.max(1) {
-                    let s = Instant::now();
-                    set = Some(enumerate_grasps(&part, &p, mode, &|_| {})?);
-                    t.push(s.elapsed().as_secs_f64());
-                }
-                let set = set.expect("at least one run");
-                cands.push(set.counts.candidates);
-                times.push(median(t));
-                sets.push(set.grasps);
-            }
-            if sets[0] != sets[1] || sets[0] != sets[2] {
-                anyhow::bail!("pruning modes disagree for {name} K={k}");
-            }
-            let ratio = times[0] / times[2];
-            println!(
-                "| {name} | {k} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.1}× |",
-                sets[2].len(),
-                cands[0],
-                cands[1],
-                cands[2],
-                times[0] * 1e3,
-                times[1] * 1e3,
-                times[2] * 1e3,
-                ratio
-            );
-            last_ratio = ratio;
-            last_full = times[2];
-        }
-    }
-    println!();
-    println!(
-        "target (10-face part, K = {}, full pruning): {:.1} ms (< 500 ms: {}); pruned {:.1}× faster than none (≥ 5×: {})",
-        a.max_grid.max(3),
-        last_full * 1e3,
-        if last_full < 0.5 { "met" } else { "NOT met" },
-        last_ratio,
-        if last_ratio >= 5.0 { "met" } else { "NOT met" }
-    );
-    println!("All three modes returned identical grasp sets.");
-    Ok(())
 }
 
 fn manipulate(a: ManipulateBench) -> anyhow::Result<()> {

@@ -2,6 +2,9 @@
 
 pub mod bench;
 pub mod bench_fixture;
+pub mod bench_grasp;
+pub mod bench_load;
+pub mod bench_output;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
@@ -9,5 +12,6 @@ pub mod manipulate;
 pub mod mobility;
 pub mod part;
 pub mod robots;
+pub mod schema;
 
 pub use crate::opts::parse_reals;

@@ -1,9 +1,11 @@
 //! `ics part`: show and list parts.
 
-use crate::json;
+use crate::outln;
+use crate::text::printable;
 use clap::{Args, Subcommand};
+use ics_core::report::PartReport;
 use ics_io::{library, Part};
-use serde_json::json;
+use serde::Serialize;
 
 /// Part commands.
 #[derive(Subcommand, Debug)]
@@ -42,48 +44,52 @@ pub fn run(c: PartCommand) -> anyhow::Result<()> {
 fn show(a: ShowArgs) -> anyhow::Result<()> {
     let part = ics_io::load_part(&a.part)?;
     if a.json {
-        let v = match &part {
-            Part::Polyhedron { name, solid } => json::polyhedron(name, solid),
-            Part::Polygon { name, polygon } => json::polygon(name, polygon),
+        let report = match &part {
+            Part::Polyhedron { name, solid } => PartReport::polyhedron(name, solid),
+            Part::Polygon { name, polygon } => PartReport::polygon(name, polygon),
         };
-        json::print(&v);
-        return Ok(());
+        return crate::out::print_json("part show", &PartShow { part: report });
     }
     match &part {
         Part::Polyhedron { name, solid } => {
-            println!(
-                "{name}: convex polyhedron, {} vertices, {} faces",
+            outln!(
+                "{}: convex polyhedron, {} vertices, {} faces",
+                printable(name),
                 solid.vertices().len(),
                 solid.face_count()
-            );
-            println!(
+            )?;
+            outln!(
                 "volume {:.6}, diameter {:.6}",
                 solid.volume(),
                 solid.diameter()
-            );
+            )?;
             for f in 0..solid.face_count() {
                 let n = solid.normal(f);
-                println!(
+                outln!(
                     "  face {f:>2}: vertices {:?}, inward normal ({:+.4}, {:+.4}, {:+.4}), area {:.4}",
                     solid.face(f),
                     n.x + 0.0,
                     n.y + 0.0,
                     n.z + 0.0,
                     solid.face_area(f)
-                );
+                )?;
             }
         }
         Part::Polygon { name, polygon } => {
-            println!("{name}: convex polygon, {} vertices", polygon.len());
-            println!(
+            outln!(
+                "{}: convex polygon, {} vertices",
+                printable(name),
+                polygon.len()
+            )?;
+            outln!(
                 "area {:.6}, diameter {:.6}",
                 polygon.area(),
                 polygon.diameter()
-            );
+            )?;
             for k in 0..polygon.len() {
                 let (a, b) = polygon.edge(k);
                 let n = polygon.edge_normal(k);
-                println!(
+                outln!(
                     "  edge {k}: ({:.4}, {:.4}) -> ({:.4}, {:.4}), inward normal ({:+.4}, {:+.4})",
                     a.x,
                     a.y,
@@ -91,7 +97,7 @@ fn show(a: ShowArgs) -> anyhow::Result<()> {
                     b.y,
                     n.x + 0.0,
                     n.y + 0.0
-                );
+                )?;
             }
         }
     }
@@ -100,15 +106,44 @@ fn show(a: ShowArgs) -> anyhow::Result<()> {
 
 fn list(a: ListArgs) -> anyhow::Result<()> {
     if a.json {
-        let v: Vec<_> = library::BUILTINS
+        let parts = library::BUILTINS
             .iter()
-            .map(|b| json!({"name": b.name, "kind": b.kind, "description": b.description}))
+            .map(|b| BuiltinEntry {
+                name: b.name,
+                kind: b.kind,
+                description: b.description,
+            })
             .collect();
-        json::print(&json!(v));
+        crate::out::print_json("part list", &PartList { parts })?;
     } else {
         for b in library::BUILTINS {
-            println!("{:<14} {:<11} {}", b.name, b.kind, b.description);
+            outln!("{:<14} {:<11} {}", b.name, b.kind, b.description)?;
         }
     }
     Ok(())
+}
+
+/// The result of `ics part show --json`.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct PartShow {
+    /// The part as loaded (coplanar triangles merged into faces).
+    pub part: PartReport,
+}
+
+/// One built-in part.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct BuiltinEntry {
+    /// Its name.
+    pub name: &'static str,
+    /// `"polyhedron"` or `"polygon"`.
+    pub kind: &'static str,
+    /// What it is.
+    pub description: &'static str,
+}
+
+/// The result of `ics part list --json`.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct PartList {
+    /// The built-in parts.
+    pub parts: Vec<BuiltinEntry>,
 }

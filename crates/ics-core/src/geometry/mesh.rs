@@ -3,11 +3,12 @@
 //! vertices, orienting the faces outward and merging coplanar neighbours
 //! into single polygonal faces.
 
-use super::polyhedron::{diameter3, newell_normal, ConvexPolyhedron};
+use super::edges::EdgeIndex;
+use super::polyhedron::{newell_normal, ConvexPolyhedron};
 use crate::error::GeometryError;
 use crate::math::{Point3, Vector3};
 use crate::tolerances::Tolerances;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 
 /// What [`merge_coplanar_faces`] did.
 #[derive(Clone, Debug, PartialEq)]
@@ -44,11 +45,14 @@ pub fn merge_coplanar_faces(
     tol: &Tolerances,
 ) -> Result<MeshCleanup, GeometryError> {
     let nv = vertices.len();
-    for (i, v) in vertices.iter().enumerate() {
-        if !(v.x.is_finite() && v.y.is_finite() && v.z.is_finite()) {
-            return Err(GeometryError::NonFinite { index: i });
-        }
-    }
+    let scale = super::scale::bbox_diagonal3(vertices);
+    super::scale::check_range(
+        vertices
+            .iter()
+            .enumerate()
+            .flat_map(|(i, v)| [(i, v.x), (i, v.y), (i, v.z)]),
+        scale,
+    )?;
     if faces.len() < 4 {
         return Err(GeometryError::TooFew {
             what: "faces",
@@ -67,26 +71,10 @@ pub fn merge_coplanar_faces(
             }
         }
     }
-    let scale = diameter3(vertices);
     let lt = tol.length_at(scale);
 
-    // 1. Weld coincident vertices (sweep along x).
-    let mut order: Vec<usize> = (0..nv).collect();
-    order.sort_by(|&a, &b| vertices[a].x.total_cmp(&vertices[b].x));
-    let mut rep: Vec<usize> = (0..nv).collect();
-    for (oi, &i) in order.iter().enumerate() {
-        if rep[i] != i {
-            continue;
-        }
-        for &j in &order[oi + 1..] {
-            if vertices[j].x - vertices[i].x > lt {
-                break;
-            }
-            if rep[j] == j && (vertices[j] - vertices[i]).norm() <= lt {
-                rep[j] = i;
-            }
-        }
-    }
+    // 1. Weld coincident vertices (hash grid, O(n)).
+    let rep = super::weld::weld3(vertices, lt);
     let welded_vertices = (0..nv).filter(|&i| rep[i] != i).count();
 
     // 2. Remap faces; drop repeated consecutive indices.
@@ -108,39 +96,26 @@ pub fn merge_coplanar_faces(
         if g.len() < 3 || s.len() != g.len() {
             return Err(GeometryError::DegenerateFace { face: fi });
         }
+        // Degenerate when the face is thinner than the tolerance: twice its
+        // area over its longest edge (a triangle's smallest height).
         let area = 0.5 * newell_normal(vertices, &g).norm();
-        if area <= lt * scale.max(1.0) {
+        if 2.0 * area <= lt * super::polyhedron::longest_edge(vertices, &g) {
             return Err(GeometryError::DegenerateFace { face: fi });
         }
         fs.push(g);
     }
 
     // 3. Duplicate faces.
-    let mut seen: HashMap<Vec<usize>, usize> = HashMap::new();
-    for (fi, f) in fs.iter().enumerate() {
-        let mut key = f.clone();
-        key.sort_unstable();
-        if let Some(&prev) = seen.get(&key) {
-            return Err(GeometryError::DuplicateFace { a: prev, b: fi });
-        }
-        seen.insert(key, fi);
+    if let Some((a, b)) = super::polyhedron::first_duplicate_face(&fs) {
+        return Err(GeometryError::DuplicateFace { a, b });
     }
 
     // 4. Closed and consistently oriented.
-    let mut directed: HashMap<(usize, usize), usize> = HashMap::new();
-    for (fi, f) in fs.iter().enumerate() {
-        for k in 0..f.len() {
-            let e = (f[k], f[(k + 1) % f.len()]);
-            if directed.insert(e, fi).is_some() {
-                return Err(GeometryError::NonManifold { a: e.0, b: e.1 });
-            }
-        }
-    }
-    let mut keys: Vec<(usize, usize)> = directed.keys().copied().collect();
-    keys.sort_unstable();
-    for e in &keys {
-        if !directed.contains_key(&(e.1, e.0)) {
-            return Err(GeometryError::OpenMesh { a: e.0, b: e.1 });
+    let mut directed =
+        EdgeIndex::new(nv, &fs).map_err(|(a, b)| GeometryError::NonManifold { a, b })?;
+    for (a, b, _) in directed.iter() {
+        if directed.face(b, a).is_none() {
+            return Err(GeometryError::OpenMesh { a, b });
         }
     }
 
@@ -157,12 +132,7 @@ pub fn merge_coplanar_faces(
         for f in fs.iter_mut() {
             f.reverse();
         }
-        directed.clear();
-        for (fi, f) in fs.iter().enumerate() {
-            for k in 0..f.len() {
-                directed.insert((f[k], f[(k + 1) % f.len()]), fi);
-            }
-        }
+        directed = EdgeIndex::new(nv, &fs).map_err(|(a, b)| GeometryError::NonManifold { a, b })?;
     }
 
     // 6. Group coplanar neighbours (union–find).
@@ -188,8 +158,8 @@ pub fn merge_coplanar_faces(
             .iter()
             .all(|&i| (n.dot(&vertices[i].coords) - o).abs() <= lt)
     };
-    for (&(a, b), &fa) in &directed {
-        let fb = directed[&(b, a)];
+    for (a, b, fa) in directed.iter() {
+        let fb = directed.face(b, a).expect("closed mesh");
         if fa < fb && coplanar(fa, fb) {
             let ra = find(&mut parent, fa);
             let rb = find(&mut parent, fb);
@@ -212,13 +182,13 @@ pub fn merge_coplanar_faces(
             loops.push(fs[root].clone());
             continue;
         }
-        let inside: std::collections::HashSet<usize> = members.iter().copied().collect();
         let mut next: BTreeMap<usize, usize> = BTreeMap::new();
         for &fi in members {
             let f = &fs[fi];
             for k in 0..f.len() {
                 let (a, b) = (f[k], f[(k + 1) % f.len()]);
-                if !inside.contains(&directed[&(b, a)]) && next.insert(a, b).is_some() {
+                let other = directed.face(b, a).expect("closed mesh");
+                if find(&mut parent, other) != root && next.insert(a, b).is_some() {
                     return Err(GeometryError::NonManifold { a, b });
                 }
             }
@@ -257,16 +227,18 @@ pub fn merge_coplanar_faces(
         u.cross(&w).norm() <= 1e-9 * u.norm() * w.norm() && u.dot(&w) > 0.0
     };
     for lp in loops.iter_mut() {
-        let mut changed = true;
-        while changed && lp.len() > 3 {
-            changed = false;
-            for k in 0..lp.len() {
-                if straight(lp, k) {
-                    lp.remove(k);
-                    changed = true;
-                    break;
-                }
-            }
+        // One pass keeps the corners; removing a straight vertex never
+        // makes a kept corner straight (its neighbours stay on the same
+        // two lines), so one pass suffices.
+        let keep: Vec<bool> = (0..lp.len()).map(|k| !straight(lp, k)).collect();
+        if keep.iter().filter(|&&k| k).count() >= 3 {
+            let kept: Vec<usize> = lp
+                .iter()
+                .zip(&keep)
+                .filter(|(_, &k)| k)
+                .map(|(&i, _)| i)
+                .collect();
+            *lp = kept;
         }
     }
 

@@ -32,9 +32,26 @@ pub struct ConvexPolygon {
 }
 
 impl ConvexPolygon {
-    /// Validate and build a polygon. Rejects fewer than three vertices,
-    /// non-finite coordinates, repeated or collinear vertices, clockwise
-    /// order and non-convexity.
+    /// Validate and build a polygon, in O(n). Rejects fewer than three
+    /// vertices, non-finite or out-of-range coordinates (docs/json.md),
+    /// repeated vertices, zero area, self-intersection (a bowtie), clockwise
+    /// order, collinear vertices and non-convexity, each with its own error
+    /// naming the vertex or edges.
+    ///
+    /// A closed polygon whose every corner turns left and whose total
+    /// turning is 2π is simple and convex (docs/theory.md, "Convexity in
+    /// linear time"); only a failure costs more, to name the culprit.
+    ///
+    /// ```
+    /// use ics_core::geometry::ConvexPolygon;
+    /// use ics_core::math::Point2;
+    /// use ics_core::{GeometryError, Tolerances};
+    /// let p = |x, y| Point2::new(x, y);
+    /// let bowtie = vec![p(0.0, 0.0), p(1.0, 1.0), p(1.0, 0.0), p(0.0, 1.0)];
+    /// assert!(matches!(ConvexPolygon::new(bowtie, &Tolerances::default()), Err(GeometryError::SelfIntersecting { .. })));
+    /// let flat = vec![p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0), p(2.0, 1.0), p(0.0, 1.0)];
+    /// assert!(matches!(ConvexPolygon::new(flat, &Tolerances::default()), Err(GeometryError::CollinearVertex { vertex: 1, .. })));
+    /// ```
     pub fn new(vertices: Vec<Point2>, tol: &Tolerances) -> Result<Self, GeometryError> {
         let n = vertices.len();
         if n < 3 {
@@ -44,51 +61,40 @@ impl ConvexPolygon {
                 needed: 3,
             });
         }
-        for (i, v) in vertices.iter().enumerate() {
-            if !v.x.is_finite() || !v.y.is_finite() {
-                return Err(GeometryError::NonFinite { index: i });
-            }
-        }
-        let scale = diameter2(&vertices);
+        let scale = super::scale::bbox_diagonal2(&vertices);
+        super::scale::check_range(
+            vertices
+                .iter()
+                .enumerate()
+                .flat_map(|(i, v)| [(i, v.x), (i, v.y)]),
+            scale,
+        )?;
         let lt = tol.length_at(scale);
-        for i in 0..n {
-            for j in (i + 1)..n {
-                if (vertices[i] - vertices[j]).norm() <= lt {
-                    return Err(GeometryError::DuplicateVertex { a: i, b: j });
-                }
+        if let Some((a, b)) = super::weld::first_coincident2(&vertices, lt) {
+            return Err(GeometryError::DuplicateVertex { a, b });
+        }
+        // Corners: the distance of each vertex from the chord of its
+        // neighbours (positive for a left turn) and the turning angle.
+        let mut turning = 0.0;
+        let mut all_left = true;
+        for k in 0..n {
+            let a = vertices[(k + n - 1) % n];
+            let b = vertices[k];
+            let c = vertices[(k + 1) % n];
+            let (u, w) = (b - a, c - b);
+            let cr = cross2(&u, &w);
+            turning += cr.atan2(u.dot(&w));
+            let chord = (c - a).norm();
+            let d = if chord > 0.0 { cr / chord } else { 0.0 };
+            if d <= lt {
+                all_left = false;
             }
         }
         let area = signed_area(&vertices);
-        if area.abs() <= lt * scale {
-            return Err(GeometryError::DegenerateFace { face: 0 });
+        if all_left && area > 0.0 && (turning - 2.0 * std::f64::consts::PI).abs() < 1e-6 {
+            return Ok(ConvexPolygon { vertices });
         }
-        if area < 0.0 {
-            return Err(GeometryError::Clockwise);
-        }
-        // Strict convexity: every vertex strictly inside every other edge's
-        // half-plane, and every corner turns left.
-        for k in 0..n {
-            let a = vertices[k];
-            let b = vertices[(k + 1) % n];
-            let h = HalfPlane2::left_of(&a, &b);
-            for (j, v) in vertices.iter().enumerate() {
-                if j == k || j == (k + 1) % n {
-                    continue;
-                }
-                let d = h.signed_distance(v);
-                if d <= lt {
-                    if d >= -lt {
-                        return Err(GeometryError::DegenerateFace { face: 0 });
-                    }
-                    return Err(GeometryError::NonConvex {
-                        face: k,
-                        vertex: j,
-                        distance: -d,
-                    });
-                }
-            }
-        }
-        Ok(ConvexPolygon { vertices })
+        Err(diagnose_polygon(&vertices, lt, area))
     }
 
     /// Build from vertices known to be valid (used internally after
@@ -223,6 +229,66 @@ impl ConvexPolygon {
     }
 }
 
+/// Why a polygon that failed the linear-time test is invalid, in the order
+/// a user can act on: self-intersection, zero area, collinear vertices,
+/// clockwise order, then the first reflex corner.
+fn diagnose_polygon(vs: &[Point2], lt: Real, area: Real) -> GeometryError {
+    let n = vs.len();
+    // Self-intersection: two non-adjacent edges that cross (O(n²), only on
+    // this error path, and only for polygons a person could have typed).
+    if n <= 5000 {
+        for a in 0..n {
+            for b in (a + 2)..n {
+                if a == 0 && b == n - 1 {
+                    continue;
+                }
+                let (p, q) = (vs[a], vs[(a + 1) % n]);
+                let (r, s) = (vs[b], vs[(b + 1) % n]);
+                if super::distance::segment_segment_distance2(&p, &q, &r, &s) <= lt {
+                    return GeometryError::SelfIntersecting { a, b };
+                }
+            }
+        }
+    }
+    let scale = super::scale::bbox_diagonal2(vs);
+    if area.abs() <= lt * scale {
+        return GeometryError::ZeroArea;
+    }
+    for k in 0..n {
+        let a = vs[(k + n - 1) % n];
+        let c = vs[(k + 1) % n];
+        let chord = c - a;
+        let d = cross2(&(vs[k] - a), &chord).abs() / chord.norm().max(Real::MIN_POSITIVE);
+        if d <= lt {
+            return GeometryError::CollinearVertex {
+                vertex: k,
+                distance: d,
+            };
+        }
+    }
+    if area < 0.0 {
+        return GeometryError::Clockwise;
+    }
+    // A right turn at vertex k: vertex k + 1 lies outside the line of the
+    // edge k − 1 (from vertex k − 1 to vertex k).
+    for k in 0..n {
+        let a = vs[(k + n - 1) % n];
+        let b = vs[k];
+        let c = vs[(k + 1) % n];
+        let h = HalfPlane2::left_of(&a, &b);
+        let d = h.signed_distance(&c);
+        if d < 0.0 {
+            return GeometryError::NonConvex {
+                face: (k + n - 1) % n,
+                vertex: (k + 1) % n,
+                distance: -d,
+            };
+        }
+    }
+    // Left turns everywhere but turning 4π or more: it winds twice.
+    GeometryError::SelfIntersecting { a: 0, b: 0 }
+}
+
 pub(crate) fn diameter2(vs: &[Point2]) -> Real {
     let mut d: Real = 0.0;
     for i in 0..vs.len() {
@@ -271,7 +337,7 @@ mod tests {
         ));
         assert!(matches!(
             ConvexPolygon::new(vec![p(0.0, 0.0), p(1.0, 0.0), p(2.0, 0.0)], &tol()),
-            Err(GeometryError::DegenerateFace { .. })
+            Err(GeometryError::ZeroArea)
         ));
         assert!(matches!(
             ConvexPolygon::new(

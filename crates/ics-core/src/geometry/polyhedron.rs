@@ -1,11 +1,11 @@
 //! Convex polyhedra (the parts of chapters 3 and 4).
 
+use super::edges::EdgeIndex;
 use super::polygon::ConvexPolygon;
 use crate::error::GeometryError;
 use crate::math::{Matrix3, Point2, Point3, Real, Vector3};
 use crate::tolerances::Tolerances;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
 
 /// The plane `normal · p = offset`; `normal` is the inward unit normal of a
 /// face, so the solid lies in `normal · p ≥ offset`.
@@ -83,13 +83,21 @@ pub struct ConvexPolyhedron {
 }
 
 impl ConvexPolyhedron {
-    /// Validate and build a polyhedron.
+    /// Validate and build a polyhedron, in O(n log n) for n vertex
+    /// references.
     ///
-    /// Checks, in order: counts, finite coordinates, indices, repeated
-    /// vertices, degenerate and non-planar faces, duplicate faces, that the
-    /// mesh is closed and consistently oriented (every directed edge once,
-    /// with its reverse in another face), convexity (every vertex on the
-    /// inner side of every face plane), coplanar faces, and unused vertices.
+    /// Checks, in order: counts, finite coordinates in the accepted range
+    /// (docs/json.md), indices, repeated vertices, degenerate, non-planar
+    /// and non-convex faces, duplicate faces, that the mesh is closed and
+    /// consistently oriented (every directed edge once, with its reverse in
+    /// another face), unused vertices, then convexity by local tests:
+    /// every edge convex (and not folded), no two neighbouring faces
+    /// coplanar, the face angles at every vertex summing to less than 2π,
+    /// and the surface connected with Euler characteristic 2. A closed
+    /// surface that is locally convex everywhere and strictly convex
+    /// somewhere bounds a convex body (docs/theory.md, "Convexity in linear
+    /// time"); the test suite checks this against the direct test (every
+    /// vertex on the inner side of every face plane) on random meshes.
     pub fn new(
         vertices: Vec<Point3>,
         faces: Vec<Vec<usize>>,
@@ -110,11 +118,14 @@ impl ConvexPolyhedron {
                 needed: 4,
             });
         }
-        for (i, v) in vertices.iter().enumerate() {
-            if !(v.x.is_finite() && v.y.is_finite() && v.z.is_finite()) {
-                return Err(GeometryError::NonFinite { index: i });
-            }
-        }
+        let scale = super::scale::bbox_diagonal3(&vertices);
+        super::scale::check_range(
+            vertices
+                .iter()
+                .enumerate()
+                .flat_map(|(i, v)| [(i, v.x), (i, v.y), (i, v.z)]),
+            scale,
+        )?;
         for (fi, f) in faces.iter().enumerate() {
             for &vi in f {
                 if vi >= nv {
@@ -126,14 +137,9 @@ impl ConvexPolyhedron {
                 }
             }
         }
-        let scale = diameter3(&vertices);
         let lt = tol.length_at(scale);
-        for i in 0..nv {
-            for j in (i + 1)..nv {
-                if (vertices[i] - vertices[j]).norm() <= lt {
-                    return Err(GeometryError::DuplicateVertex { a: i, b: j });
-                }
-            }
+        if let Some((a, b)) = super::weld::first_coincident3(&vertices, lt) {
+            return Err(GeometryError::DuplicateVertex { a, b });
         }
         let mut normals = Vec::with_capacity(faces.len());
         let mut offsets = Vec::with_capacity(faces.len());
@@ -148,7 +154,7 @@ impl ConvexPolyhedron {
             }
             let newell = newell_normal(&vertices, f);
             let area = 0.5 * newell.norm();
-            if area <= lt * scale {
+            if 2.0 * area <= lt * longest_edge(&vertices, f) {
                 return Err(GeometryError::DegenerateFace { face: fi });
             }
             let inward = -newell / newell.norm();
@@ -170,45 +176,25 @@ impl ConvexPolyhedron {
             normals.push(inward);
             offsets.push(offset);
         }
-        // Duplicate faces (same vertex set).
-        let mut seen: HashMap<Vec<usize>, usize> = HashMap::new();
-        for (fi, f) in faces.iter().enumerate() {
-            let mut key = f.clone();
-            key.sort_unstable();
-            if let Some(&prev) = seen.get(&key) {
-                return Err(GeometryError::DuplicateFace { a: prev, b: fi });
-            }
-            seen.insert(key, fi);
+        if let Some((a, b)) = first_duplicate_face(&faces) {
+            return Err(GeometryError::DuplicateFace { a, b });
         }
         // Closed, consistently oriented, manifold.
-        let mut directed: HashMap<(usize, usize), usize> = HashMap::new();
-        for (fi, f) in faces.iter().enumerate() {
-            for k in 0..f.len() {
-                let e = (f[k], f[(k + 1) % f.len()]);
-                if directed.insert(e, fi).is_some() {
-                    return Err(GeometryError::NonManifold { a: e.0, b: e.1 });
-                }
+        let directed =
+            EdgeIndex::new(nv, &faces).map_err(|(a, b)| GeometryError::NonManifold { a, b })?;
+        for (a, b, _) in directed.iter() {
+            if directed.face(b, a).is_none() {
+                return Err(GeometryError::OpenMesh { a, b });
             }
         }
-        let mut edges: Vec<&(usize, usize)> = directed.keys().collect();
-        edges.sort_unstable();
-        for e in edges {
-            if !directed.contains_key(&(e.1, e.0)) {
-                return Err(GeometryError::OpenMesh { a: e.0, b: e.1 });
+        let mut used = vec![false; nv];
+        for f in &faces {
+            for &i in f {
+                used[i] = true;
             }
         }
-        // Convexity.
-        for fi in 0..faces.len() {
-            for (vi, v) in vertices.iter().enumerate() {
-                let d = normals[fi].dot(&v.coords) - offsets[fi];
-                if d < -lt {
-                    return Err(GeometryError::NonConvex {
-                        face: fi,
-                        vertex: vi,
-                        distance: -d,
-                    });
-                }
-            }
+        if let Some(i) = used.iter().position(|u| !u) {
+            return Err(GeometryError::UnusedVertex { index: i });
         }
         // Each face polygon must itself be strictly convex.
         let poly = ConvexPolyhedron {
@@ -236,26 +222,106 @@ impl ConvexPolyhedron {
                 });
             }
         }
-        // Coplanar faces.
-        for a in 0..poly.faces.len() {
-            for b in (a + 1)..poly.faces.len() {
-                if (poly.normals[a] - poly.normals[b]).norm() <= tol.angle.max(1e-12) * 10.0
-                    && (poly.offsets[a] - poly.offsets[b]).abs() <= lt
-                {
-                    return Err(GeometryError::CoplanarFaces { a, b });
-                }
-            }
-        }
-        let mut used = vec![false; poly.vertices.len()];
-        for f in &poly.faces {
-            for &i in f {
-                used[i] = true;
-            }
-        }
-        if let Some(i) = used.iter().position(|u| !u) {
-            return Err(GeometryError::UnusedVertex { index: i });
-        }
+        poly.check_local_convexity(&directed, lt, scale, tol)?;
         Ok(poly)
+    }
+
+    /// The local convexity tests of [`ConvexPolyhedron::new`] (edges,
+    /// vertices, topology), each O(1) per edge or face corner.
+    fn check_local_convexity(
+        &self,
+        directed: &EdgeIndex,
+        lt: Real,
+        scale: Real,
+        tol: &Tolerances,
+    ) -> Result<(), GeometryError> {
+        // Edges: for the edge a→b of face fa (inward normal n_a), face fb on
+        // the other side extends from the edge along l_b = n_b × e; the
+        // edge is convex when that direction goes to the inner side of fa's
+        // plane, n_a · l_b > 0, measured over the part's size.
+        for (a, b, fa) in directed.iter() {
+            if a > b {
+                continue;
+            }
+            let fb = directed.face(b, a).expect("closed mesh");
+            let (na, nb) = (self.normals[fa], self.normals[fb]);
+            let e = self.vertices[b] - self.vertices[a];
+            let sine = na.dot(&nb.cross(&e)) / e.norm();
+            if na.dot(&nb) > 1.0 - tol.angle.max(1e-12) * 10.0 && sine.abs() * scale <= lt {
+                return Err(GeometryError::CoplanarFaces {
+                    a: fa.min(fb),
+                    b: fa.max(fb),
+                });
+            }
+            if sine * scale < -lt || na.dot(&nb) < -1.0 + 1e-12 {
+                // Name a vertex of fb beyond fa's plane (the farthest).
+                let (vertex, d) = self.faces[fb]
+                    .iter()
+                    .map(|&i| (i, self.plane(fa).signed_distance(&self.vertices[i])))
+                    .min_by(|x, y| x.1.total_cmp(&y.1))
+                    .expect("a face has vertices");
+                return Err(GeometryError::NonConvex {
+                    face: fa,
+                    vertex,
+                    distance: (-d).max(0.0),
+                });
+            }
+        }
+        // Vertices: the face angles around each vertex sum to less than 2π.
+        let mut angle = vec![0.0; self.vertices.len()];
+        for f in &self.faces {
+            let n = f.len();
+            for k in 0..n {
+                let p = self.vertices[f[(k + n - 1) % n]];
+                let v = self.vertices[f[k]];
+                let q = self.vertices[f[(k + 1) % n]];
+                let (u, w) = (p - v, q - v);
+                angle[f[k]] += u.cross(&w).norm().atan2(u.dot(&w));
+            }
+        }
+        if let Some(v) = angle
+            .iter()
+            .position(|&s| s >= 2.0 * std::f64::consts::PI - 1e-9)
+        {
+            return Err(GeometryError::NotConvexSurface {
+                reason: format!(
+                    "the faces around vertex {v} turn through {:.1}° (a convex corner turns less than 360°)",
+                    angle[v].to_degrees()
+                ),
+            });
+        }
+        // Topology: one component, Euler characteristic 2 (a sphere).
+        let nf = self.faces.len();
+        let mut parent: Vec<usize> = (0..nf).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for (a, b, x) in directed.iter() {
+            let y = directed.face(b, a).expect("closed mesh");
+            let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
+            if rx != ry {
+                parent[rx.max(ry)] = rx.min(ry);
+            }
+        }
+        let components = (0..nf).filter(|&f| find(&mut parent, f) == f).count();
+        if components != 1 {
+            return Err(GeometryError::NotConvexSurface {
+                reason: format!("the faces form {components} separate surfaces"),
+            });
+        }
+        let euler = self.vertices.len() as i64 - (directed.len() / 2) as i64 + nf as i64;
+        if euler != 2 {
+            return Err(GeometryError::NotConvexSurface {
+                reason: format!(
+                    "the surface has Euler characteristic {euler}, not 2 (it has handles)"
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// The vertices.
@@ -423,16 +489,12 @@ impl ConvexPolyhedron {
     }
     /// The undirected edges `(a, b)` with `a < b`, each with its two faces.
     pub fn edges(&self) -> Vec<((usize, usize), (usize, usize))> {
-        let mut directed: HashMap<(usize, usize), usize> = HashMap::new();
-        for (fi, f) in self.faces.iter().enumerate() {
-            for k in 0..f.len() {
-                directed.insert((f[k], f[(k + 1) % f.len()]), fi);
-            }
-        }
+        let directed = EdgeIndex::new(self.vertices.len(), &self.faces)
+            .expect("a valid polyhedron is manifold");
         let mut out: Vec<_> = directed
             .iter()
-            .filter(|((a, b), _)| a < b)
-            .map(|(&(a, b), &fa)| ((a, b), (fa, directed[&(b, a)])))
+            .filter(|(a, b, _)| a < b)
+            .map(|(a, b, fa)| ((a, b), (fa, directed.face(b, a).expect("closed"))))
             .collect();
         out.sort_unstable();
         out
@@ -495,6 +557,31 @@ pub(crate) fn diameter3(vs: &[Point3]) -> Real {
         }
     }
     d
+}
+
+/// The longest edge of a face loop.
+pub(crate) fn longest_edge(vs: &[Point3], f: &[usize]) -> Real {
+    (0..f.len())
+        .map(|k| (vs[f[(k + 1) % f.len()]] - vs[f[k]]).norm())
+        .fold(0.0, Real::max)
+}
+
+/// The first two faces with the same vertex set, by sorting (no hashing).
+pub(crate) fn first_duplicate_face(faces: &[Vec<usize>]) -> Option<(usize, usize)> {
+    let mut keys: Vec<(Vec<usize>, usize)> = faces
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let mut k = f.clone();
+            k.sort_unstable();
+            (k, i)
+        })
+        .collect();
+    keys.sort_unstable();
+    keys.windows(2)
+        .filter(|w| w[0].0 == w[1].0)
+        .map(|w| (w[0].1.min(w[1].1), w[0].1.max(w[1].1)))
+        .min()
 }
 
 #[cfg(test)]

@@ -12,6 +12,7 @@
 
 mod equilibrium;
 mod random;
+mod report;
 mod second_order;
 mod stability;
 
@@ -20,6 +21,7 @@ pub use equilibrium::{
     Equilibrium, EssentialEquilibrium,
 };
 pub use random::random_equilibrium;
+pub use report::{MobilityClass, MobilityReport};
 pub use second_order::{
     classify2, classify3, curvature_matrix3, curvature_scalar2, DiscContact, EscapeOrder,
     Mobility2, Mobility3, SphereContact,
