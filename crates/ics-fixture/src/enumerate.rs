@@ -25,7 +25,7 @@ use ics_core::mobility::{curvature_matrix3, stability3, SphereContact};
 use ics_core::Pruning;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Counts reported with an enumeration (the columns of Table 3.1 and
 /// more).
@@ -282,6 +282,22 @@ pub fn enumerate_fixtures(
     sink: &mut dyn FnMut(Fixture),
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<FixtureCounts, FixtureError> {
+    let never = AtomicBool::new(false);
+    enumerate_fixtures_cancellable(part, params, opts, sink, progress, &never)
+}
+
+/// [`enumerate_fixtures`] that stops early once `cancel` is set (checked
+/// before each unit of work; used by the Python module for Ctrl-C and for
+/// streams dropped before their end). After a cancellation the counts and
+/// the fixtures passed to `sink` cover only the work done.
+pub fn enumerate_fixtures_cancellable(
+    part: &ConvexPolyhedron,
+    params: &FixtureParams,
+    opts: &SearchOptions,
+    sink: &mut dyn FnMut(Fixture),
+    progress: &(dyn Fn(u64, u64) + Sync),
+    cancel: &AtomicBool,
+) -> Result<FixtureCounts, FixtureError> {
     params.validate()?;
     if part.face_count() < 4 {
         return Err(FixtureError::InvalidParameter(format!(
@@ -350,9 +366,15 @@ pub fn enumerate_fixtures(
     let chunk = 256.max(rayon::current_num_threads() * 16);
     let mut candidates = 0;
     for block in units.chunks(chunk) {
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
         let results: Vec<UnitResult> = block
             .par_iter()
             .map(|&(i, l2)| {
+                if cancel.load(Ordering::Relaxed) {
+                    return UnitResult::default();
+                }
                 let a = &asg[i];
                 let r = solve_unit(&ctx, a, &scan_of(a, opts.pruning, grid, eps), l2);
                 let d = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -371,7 +393,9 @@ pub fn enumerate_fixtures(
     }
     counts.systems_solved = candidates;
     match opts.pruning {
-        Pruning::None => debug_assert_eq!(candidates, counts.candidates_none),
+        Pruning::None => debug_assert!(
+            cancel.load(Ordering::Relaxed) || candidates == counts.candidates_none
+        ),
         Pruning::Shells => counts.candidates_shells = candidates,
         Pruning::Full => counts.candidates_full = candidates,
     }

@@ -30,7 +30,10 @@ pub mod system;
 pub mod verify;
 
 pub use assignment::{Assignment, TypeSelection};
-pub use enumerate::{all_fixtures, enumerate_fixtures, FixtureCounts, FixtureSet, SearchOptions};
+pub use enumerate::{
+    all_fixtures, enumerate_fixtures, enumerate_fixtures_cancellable, FixtureCounts, FixtureSet,
+    SearchOptions,
+};
 pub use fixture::{Fixture, Locator};
 pub use ics_core::Pruning;
 pub use params::{FixtureError, FixtureParams, FixtureType};

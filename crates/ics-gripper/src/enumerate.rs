@@ -26,7 +26,7 @@ use ics_core::lattice::{scan_halfplanes2, scan_shells2, CircularShell, IndexBox,
 use ics_core::math::{rot_z, Matrix2, Matrix3, Point2, Point3, Pose3, Real, Vector2, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// Counts reported with a grasp enumeration.
 #[derive(
@@ -136,6 +136,22 @@ pub fn for_each_grasp(
     progress: &(dyn Fn(usize) + Sync),
     emit: &mut dyn FnMut(Grasp),
 ) -> Result<GraspCounts, GripperError> {
+    let never = AtomicBool::new(false);
+    for_each_grasp_cancellable(part, params, pruning, progress, emit, &never)
+}
+
+/// [`for_each_grasp`] that stops early once `cancel` is set (checked
+/// before each face quadruple; used by the Python module to honour
+/// Ctrl-C). After a cancellation the counts and the grasps emitted cover
+/// only the quadruples done.
+pub fn for_each_grasp_cancellable(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    pruning: Pruning,
+    progress: &(dyn Fn(usize) + Sync),
+    emit: &mut dyn FnMut(Grasp),
+    cancel: &AtomicBool,
+) -> Result<GraspCounts, GripperError> {
     params.validate()?;
     let (quads, total) = face_quadruples(part, params);
     let mut counts = GraspCounts {
@@ -146,9 +162,15 @@ pub fn for_each_grasp(
     let done = AtomicUsize::new(0);
     let batch = 4 * rayon::current_num_threads().max(1);
     for chunk in quads.chunks(batch) {
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
         let results: Vec<(Vec<Grasp>, GraspCounts)> = chunk
             .par_iter()
             .map(|q| {
+                if cancel.load(Ordering::Relaxed) {
+                    return (Vec::new(), GraspCounts::default());
+                }
                 let r = grasps_of_quadruple(part, q, params, pruning);
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1);
                 r

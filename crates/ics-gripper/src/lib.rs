@@ -42,7 +42,10 @@ mod sinusoid;
 mod verify;
 
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
-pub use enumerate::{enumerate_grasps, face_quadruples, for_each_grasp, GraspCounts, GraspSet};
+pub use enumerate::{
+    enumerate_grasps, face_quadruples, for_each_grasp, for_each_grasp_cancellable, GraspCounts,
+    GraspSet,
+};
 pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};

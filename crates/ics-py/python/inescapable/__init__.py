@@ -1,0 +1,60 @@
+"""inescapable: fixtures, grasps, cages and manipulation plans with guarantees.
+
+A native module (Rust, PyO3) over the same library crates as the ``ics``
+command-line tool (A. Sudsang's thesis, chapters 2-5). Results are Python
+objects whose attributes are the keys documented in docs/json.md, with float
+arrays as numpy arrays; ``to_json()`` gives exactly what the CLI prints.
+
+>>> import inescapable as ics
+>>> report = ics.grasps(ics.Part.builtin("tetrahedron"), grid=4, heights=6)
+>>> report.counts.grasps == len(report.grasps) > 0
+True
+"""
+
+from . import robots
+from ._inescapable import (
+    SCHEMA_VERSION,
+    CaptureGraph,
+    Fixture,
+    FixtureStream,
+    Grasp,
+    GraspIcs,
+    GraspReport,
+    IcsError,
+    ManipulationPlan,
+    Part,
+    Polygon,
+    Record,
+    __version__,
+    builtins,
+    capture_graph,
+    count_fixtures,
+    fixtures,
+    grasps,
+    mobility,
+    plan,
+)
+
+__all__ = [
+    "SCHEMA_VERSION",
+    "CaptureGraph",
+    "Fixture",
+    "FixtureStream",
+    "Grasp",
+    "GraspIcs",
+    "GraspReport",
+    "IcsError",
+    "ManipulationPlan",
+    "Part",
+    "Polygon",
+    "Record",
+    "__version__",
+    "builtins",
+    "capture_graph",
+    "count_fixtures",
+    "fixtures",
+    "grasps",
+    "mobility",
+    "plan",
+    "robots",
+]
