@@ -169,6 +169,12 @@ impl FixtureStream {
     fn seconds(&self) -> PyResult<Option<f64>> {
         Ok(self.lock()?.seconds)
     }
+    /// `(done, total)` units of enumeration work (locator-2 positions) so
+    /// far; `done` stops growing while the stream's buffer is full.
+    #[getter]
+    fn work(&self) -> (u64, u64) {
+        self.ctl.get()
+    }
     /// Fixtures yielded so far.
     #[getter]
     fn yielded(&self) -> PyResult<u64> {

@@ -1,0 +1,89 @@
+"""fixtures(): a stream equal to `ics fixture`; count_fixtures(); bounded memory."""
+
+import json
+import resource
+import time
+
+import numpy as np
+import pytest
+
+import inescapable as ics
+from conftest import cli_error
+
+SMALL = dict(grid=2, heights=3)
+SMALL_ARGS = ["--grid", "2", "--heights", "3"]
+
+
+@pytest.fixture(scope="module")
+def small_cli(cli_json):
+    return cli_json("fixture", "tetrahedron", *SMALL_ARGS, "--quiet")
+
+
+def test_stream_equals_the_cli(small_cli):
+    stream = ics.fixtures("tetrahedron", **SMALL)
+    got = list(stream)
+    want = small_cli["fixtures"]
+    assert len(got) == len(want) == small_cli["counts"]["fixtures"] > 0
+    assert stream.counts.to_dict() == small_cli["counts"]
+    assert stream.seconds > 0 and stream.yielded == len(got)
+    for f, d in zip(got, want):
+        assert list(f.faces) == d["faces"]
+        assert [dict(plate=l.plate, cell=list(l.cell), height=l.height) for l in f.locators] == d["locators"]
+        assert f.plate_separation == pytest.approx(d["plate_separation"], rel=1e-10)
+        assert f.immobility_margin == pytest.approx(d["immobility_margin"], rel=1e-9, abs=1e-12)
+        np.testing.assert_allclose(f.contacts, np.array(d["contacts"]), rtol=1e-9, atol=1e-10)
+        np.testing.assert_allclose(f.equilibrium_weights, d["equilibrium_weights"], rtol=1e-9, atol=1e-10)
+        np.testing.assert_allclose(f.pose.rotation, np.array(d["pose"]["rotation"]), atol=1e-10)
+        assert f.stable == d["stable"]
+    assert stream.fixture.grid == 2 and stream.fixture.type == "both"
+    assert json.loads(stream.part.to_json()) == small_cli["part"]
+
+
+def test_count_fixtures_equals_count_only(cli_json):
+    doc = cli_json("fixture", "tetrahedron", *SMALL_ARGS, "--type", "II", "--count-only", "--quiet")
+    r = ics.count_fixtures("tetrahedron", type="II", **SMALL)
+    assert r.counts.to_dict() == doc["counts"]
+
+
+def test_stream_does_not_hold_all_results():
+    # This enumeration takes about 12 s on one core and finds 40,576
+    # fixtures; the first ones arrive after the first block of work and the
+    # worker then waits for the consumer.
+    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    t = time.perf_counter()
+    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=4)
+    first = [next(stream) for _ in range(5)]
+    took = time.perf_counter() - t
+    assert len(first) == 5 and all(f.immobility_margin > 0 for f in first)
+    assert took < 10, f"first fixtures took {took:.1f} s"
+    time.sleep(0.3)
+    done1, total = stream.work
+    time.sleep(1.0)
+    done2, _ = stream.work
+    assert 0 < done1 <= total // 4, (done1, total)
+    assert done2 == done1, "the enumeration ran ahead of the consumer"
+    t = time.perf_counter()
+    stream.close()
+    assert time.perf_counter() - t < 5, "closing did not stop the worker promptly"
+    assert next(stream, None) is None and stream.counts is None
+    grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss0) / 1024
+    assert grown_mb < 200, f"memory grew by {grown_mb:.0f} MB"
+
+
+def test_dropping_a_stream_stops_it():
+    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=2)
+    next(stream)
+    del stream  # the worker sees the cancellation flag and ends
+    with ics.fixtures("tetrahedron", **SMALL) as s:
+        assert next(s).immobility_margin > 0
+
+
+def test_bad_fixture_input(cli):
+    proc = cli("fixture", "tetrahedron", "--grid", "1", "--json", check=False)
+    with pytest.raises(ValueError) as e:
+        ics.fixtures("tetrahedron", grid=1)
+    assert str(e.value) == cli_error(proc)
+    with pytest.raises(ValueError, match="unknown fixture type"):
+        ics.count_fixtures("tetrahedron", type="III")
+    with pytest.raises(ValueError, match="expected a polyhedron"):
+        ics.fixtures("triangle")
