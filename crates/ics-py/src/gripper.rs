@@ -13,6 +13,7 @@ use ics_gripper::{
     GraspIcsSummary, GraspReport, GripperParams,
 };
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
 use pyo3::types::PyList;
 use serde_json::Value;
 use std::str::FromStr;
@@ -50,15 +51,19 @@ pub fn pruning_arg(s: &str) -> PyResult<Pruning> {
 /// (and `delta_star`, `theta_range` with `with_ics=True`).
 #[pyclass(frozen, module = "inescapable", name = "Grasp")]
 pub struct PyGrasp {
-    entry: GraspEntry,
+    all: Arc<Vec<GraspEntry>>,
+    index: usize,
     part: Arc<ConvexPolyhedron>,
     params: GripperParams,
     value: Lazy,
 }
 
 impl PyGrasp {
+    fn entry(&self) -> &GraspEntry {
+        &self.all[self.index]
+    }
     fn value(&self) -> PyResult<&Value> {
-        self.value.get(&self.entry)
+        self.value.get(self.entry())
     }
 }
 
@@ -69,7 +74,7 @@ impl PyGrasp {
     /// The maximum inescapable configuration-space region of this grasp
     /// (§4.4.1), or `None` when there is none.
     fn ics(&self, py: Python<'_>) -> Option<PyGraspIcs> {
-        let (part, g, params) = (&self.part, &self.entry.grasp, &self.params);
+        let (part, g, params) = (&self.part, &self.entry().grasp, &self.params);
         py.detach(|| GraspIcs::new(part, g, params))
             .map(|ics| PyGraspIcs {
                 ics,
@@ -78,7 +83,7 @@ impl PyGrasp {
     }
     /// This grasp as one JSON line, as `ics grasp --jsonl` writes it.
     fn to_json(&self) -> PyResult<String> {
-        line(&self.entry)
+        line(self.entry())
     }
 }
 
@@ -116,19 +121,40 @@ impl PyGraspIcs {
 }
 
 /// The result of `grasps(...)` (`ics grasp`): `part`, `gripper`,
-/// `pruning`, `grasps` (a list of `Grasp`), `counts`, `seconds`.
+/// `pruning`, `grasps` (a list of `Grasp`), `counts`, `seconds`. The
+/// `Grasp` objects are made when first asked for.
 #[pyclass(frozen, module = "inescapable", name = "GraspReport")]
 pub struct PyGraspReport {
     head: GraspReport,
-    grasps: Vec<Py<PyGrasp>>,
+    entries: Arc<Vec<GraspEntry>>,
     /// Whether the grasps were listed (not `count_only`).
     listed: bool,
+    part: Arc<ConvexPolyhedron>,
+    objects: PyOnceLock<Vec<Py<PyGrasp>>>,
     value: Lazy,
 }
 
 impl PyGraspReport {
     fn value(&self) -> PyResult<&Value> {
         self.value.get(&self.head)
+    }
+    fn objects(&self, py: Python<'_>) -> PyResult<&Vec<Py<PyGrasp>>> {
+        self.objects.get_or_try_init(py, || {
+            (0..self.entries.len())
+                .map(|index| {
+                    Py::new(
+                        py,
+                        PyGrasp {
+                            all: self.entries.clone(),
+                            index,
+                            part: self.part.clone(),
+                            params: self.head.gripper,
+                            value: Lazy::new(),
+                        },
+                    )
+                })
+                .collect()
+        })
     }
 }
 
@@ -139,20 +165,20 @@ impl PyGraspReport {
     /// The grasps (empty with `count_only=True`).
     #[getter]
     fn grasps<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        PyList::new(py, self.grasps.iter().map(|g| g.clone_ref(py)))
+        PyList::new(py, self.objects(py)?.iter().map(|g| g.clone_ref(py)))
     }
     fn __len__(&self) -> usize {
-        self.grasps.len()
+        self.entries.len()
     }
     fn __getitem__(&self, py: Python<'_>, i: isize) -> PyResult<Py<PyGrasp>> {
-        let n = self.grasps.len() as isize;
+        let n = self.entries.len() as isize;
         let k = if i < 0 { i + n } else { i };
         if k < 0 || k >= n {
             return Err(pyo3::exceptions::PyIndexError::new_err(format!(
                 "grasp index {i} out of range ({n} grasps)"
             )));
         }
-        Ok(self.grasps[k as usize].clone_ref(py))
+        Ok(self.objects(py)?[k as usize].clone_ref(py))
     }
     fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         Ok(self.grasps(py)?.into_any().try_iter()?.into_any())
@@ -162,7 +188,7 @@ impl PyGraspReport {
     fn to_json(&self) -> PyResult<String> {
         let mut r = self.head.clone();
         if self.listed {
-            r.grasps = Some(self.grasps.iter().map(|g| g.get().entry.clone()).collect());
+            r.grasps = Some(self.entries.to_vec());
         }
         document("grasp", &r)
     }
@@ -240,18 +266,6 @@ fn grasps(
         enumerate(s, &params, pruning, with_ics, !count_only, want_total, ctl)
     })?
     .map_err(bad_input)?;
-    let mut grasps = Vec::with_capacity(entries.len());
-    for entry in entries {
-        grasps.push(Py::new(
-            py,
-            PyGrasp {
-                entry,
-                part: solid.clone(),
-                params,
-                value: Lazy::new(),
-            },
-        )?);
-    }
     Ok(PyGraspReport {
         head: GraspReport {
             part: report,
@@ -261,8 +275,10 @@ fn grasps(
             counts,
             seconds,
         },
-        grasps,
+        entries: Arc::new(entries),
         listed: !count_only,
+        part: solid,
+        objects: PyOnceLock::new(),
         value: Lazy::new(),
     })
 }

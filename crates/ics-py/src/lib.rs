@@ -20,6 +20,23 @@ mod run;
 
 use pyo3::prelude::*;
 
+/// The keyword defaults, read from the library's `Default` impls (the
+/// functions' signatures use the same expressions).
+fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
+    let mut fixture = record::value_of(&ics_fixture::FixtureParams::default())?;
+    if let Some(m) = fixture.as_object_mut() {
+        m.remove("tol");
+    }
+    let plan = ics_robots::PlanOptions::default();
+    let v = serde_json::json!({
+        "gripper": record::value_of(&ics_gripper::GripperParams::default())?,
+        "fixture": fixture,
+        "robots_plan": {"safety": plan.safety, "clearance": plan.clearance},
+        "pruning": ics_core::Pruning::default().to_string(),
+    });
+    record::to_plain(py, &v)
+}
+
 /// The native module, imported by `inescapable/__init__.py`.
 #[pymodule]
 fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -27,6 +44,7 @@ fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("IcsError", py.get_type::<errors::IcsError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SCHEMA_VERSION", ics_core::output::SCHEMA_VERSION)?;
+    m.add("DEFAULTS", defaults(py)?)?;
     record::register(m)?;
     part::register(m)?;
     mobility::register(m)?;

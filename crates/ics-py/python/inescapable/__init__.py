@@ -13,6 +13,7 @@ True
 
 from . import robots
 from ._inescapable import (
+    DEFAULTS,
     SCHEMA_VERSION,
     CaptureGraph,
     Fixture,
@@ -36,6 +37,7 @@ from ._inescapable import (
 )
 
 __all__ = [
+    "DEFAULTS",
     "SCHEMA_VERSION",
     "CaptureGraph",
     "Fixture",

@@ -1,0 +1,222 @@
+"""Type stubs of the inescapable module (docs/json.md names the attributes)."""
+
+from os import PathLike
+from typing import Any, Callable, Iterator, Optional, Protocol, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import robots as robots
+
+__version__: str
+SCHEMA_VERSION: int
+DEFAULTS: dict[str, Any]
+
+Progress = Callable[[int, int], Any]
+"""progress(done, total): called at most ten times a second with the GIL held."""
+
+class IcsError(Exception):
+    """A failure that is not bad input (bad input raises ValueError)."""
+
+class _Mesh(Protocol):
+    vertices: Any
+    faces: Any
+
+PartLike = Union["Part", str, PathLike[str], _Mesh]
+PolygonLike = Union["Polygon", str, PathLike[str], npt.ArrayLike]
+
+class Record:
+    """A nested result object; attributes are its JSON keys."""
+    def __getattr__(self, name: str) -> Any: ...
+    def __getitem__(self, key: str) -> Any: ...
+    def keys(self) -> list[str]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def to_json(self) -> str: ...
+
+class _Result:
+    def __getattr__(self, name: str) -> Any: ...
+    def keys(self) -> list[str]: ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+class Part(_Result):
+    name: str
+    kind: str
+    vertices: npt.NDArray[np.float64]
+    faces: list[list[int]]
+    normals: npt.NDArray[np.float64]
+    @staticmethod
+    def load(path: Union[str, PathLike[str]]) -> "Part": ...
+    @staticmethod
+    def builtin(name: str) -> "Part": ...
+    @staticmethod
+    def from_arrays(vertices: npt.ArrayLike, faces: Any, name: str = "mesh") -> "Part": ...
+    def to_json(self) -> str: ...
+    def diameter(self) -> float: ...
+    def __len__(self) -> int: ...
+
+class Polygon(Part):
+    @staticmethod
+    def from_array(vertices: npt.ArrayLike, name: str = "polygon") -> "Polygon": ...
+    @staticmethod
+    def load(path: Union[str, PathLike[str]]) -> "Polygon": ...
+    @staticmethod
+    def builtin(name: str) -> "Polygon": ...
+
+def builtins() -> list[Record]: ...
+
+class GraspIcs(_Result):
+    delta0: float
+    delta_star: float
+    theta0: float
+    theta_range: npt.NDArray[np.float64]
+    def range_at(self, delta: float) -> Optional[Tuple[float, float]]: ...
+    def contains(self, x: float, y: float, theta: float, delta: float) -> bool: ...
+    def to_json(self) -> str: ...
+
+class Grasp(_Result):
+    bottom_face: int
+    pin_faces: list[int]
+    pins: list[list[int]]
+    pin_tips: npt.NDArray[np.float64]
+    jaw_separation: float
+    pose: Record
+    theta: float
+    object_xy: npt.NDArray[np.float64]
+    contacts: npt.NDArray[np.float64]
+    equilibrium_weights: npt.NDArray[np.float64]
+    immobility_margin: float
+    def ics(self) -> Optional[GraspIcs]: ...
+    def to_json(self) -> str: ...
+
+class GraspReport(_Result):
+    part: Record
+    gripper: Record
+    pruning: str
+    grasps: list[Grasp]
+    counts: Record
+    seconds: float
+    def __len__(self) -> int: ...
+    def __getitem__(self, i: int) -> Grasp: ...
+    def __iter__(self) -> Iterator[Grasp]: ...
+    def to_json(self) -> str: ...
+
+def grasps(
+    part: PartLike,
+    *,
+    grid: int = 5,
+    heights: int = 10,
+    pitch: float = 1.0,
+    height_step: float = 1.0,
+    pin_radius: float = 0.25,
+    pruning: str = "full",
+    with_ics: bool = False,
+    count_only: bool = False,
+    progress: Optional[Progress] = None,
+) -> GraspReport: ...
+
+class ManipulationPlan:
+    graph: "CaptureGraph"
+    start: int
+    goal: int
+    path: Optional[list[int]]
+    steps: Optional[int]
+
+Config = Union[int, Tuple[float, float, float]]
+
+class CaptureGraph(_Result):
+    node_count: int
+    edge_count: int
+    part_name: str
+    def __len__(self) -> int: ...
+    def config(self, n: int) -> Record: ...
+    def delta0(self, n: int) -> float: ...
+    def delta_star(self, n: int) -> float: ...
+    def pins(self, n: int) -> list[list[int]]: ...
+    def successors(self, n: int) -> list[int]: ...
+    def distances(self, n: int) -> list[Optional[int]]: ...
+    def nearest(self, x: float, y: float, theta: float, bottom_face: Optional[int] = None) -> Optional[int]: ...
+    def shortest_path(self, start: int, goal: int) -> Optional[list[int]]: ...
+    def plan(self, start: Config, goal: Config, *, bottom_face: Optional[int] = None) -> ManipulationPlan: ...
+
+def capture_graph(
+    part: PartLike,
+    *,
+    grid: int = 5,
+    heights: int = 10,
+    pitch: float = 1.0,
+    height_step: float = 1.0,
+    pin_radius: float = 0.25,
+    progress: Optional[Progress] = None,
+) -> CaptureGraph: ...
+
+def plan(
+    part: PartLike,
+    start: Config,
+    goal: Config,
+    *,
+    bottom_face: Optional[int] = None,
+    grid: int = 5,
+    heights: int = 10,
+    pitch: float = 1.0,
+    height_step: float = 1.0,
+    pin_radius: float = 0.25,
+    progress: Optional[Progress] = None,
+) -> ManipulationPlan: ...
+
+class Fixture(_Result):
+    faces: list[int]
+    locators: list[Record]
+    locator_centers: npt.NDArray[np.float64]
+    plate_separation: float
+    pose: Record
+    contacts: npt.NDArray[np.float64]
+    equilibrium_weights: npt.NDArray[np.float64]
+    immobility_margin: float
+    stable: bool
+
+class FixtureStream(Iterator[Fixture]):
+    counts: Optional[Record]
+    seconds: Optional[float]
+    yielded: int
+    work: Tuple[int, int]
+    part: Record
+    fixture: Record
+    pruning: str
+    def __iter__(self) -> "FixtureStream": ...
+    def __next__(self) -> Fixture: ...
+    def close(self) -> None: ...
+    def __enter__(self) -> "FixtureStream": ...
+    def __exit__(self, *args: Any) -> bool: ...
+
+def fixtures(
+    part: PartLike,
+    *,
+    grid: int = 4,
+    heights: int = 10,
+    pitch: float = 1.0,
+    height_step: float = 1.0,
+    locator_radius: float = 0.25,
+    type: str = "both",
+    pruning: str = "full",
+    progress: Optional[Progress] = None,
+    buffer: int = 256,
+) -> FixtureStream: ...
+
+def count_fixtures(
+    part: PartLike,
+    *,
+    grid: int = 4,
+    heights: int = 10,
+    pitch: float = 1.0,
+    height_step: float = 1.0,
+    locator_radius: float = 0.25,
+    type: str = "both",
+    pruning: str = "full",
+    progress: Optional[Progress] = None,
+) -> Record: ...
+
+def mobility(
+    contacts: npt.ArrayLike,
+    normals: npt.ArrayLike,
+    radii: Union[None, float, Sequence[float], npt.ArrayLike] = None,
+) -> Record: ...
