@@ -393,9 +393,9 @@ pub fn enumerate_fixtures_cancellable(
     }
     counts.systems_solved = candidates;
     match opts.pruning {
-        Pruning::None => debug_assert!(
-            cancel.load(Ordering::Relaxed) || candidates == counts.candidates_none
-        ),
+        Pruning::None => {
+            debug_assert!(cancel.load(Ordering::Relaxed) || candidates == counts.candidates_none)
+        }
         Pruning::Shells => counts.candidates_shells = candidates,
         Pruning::Full => counts.candidates_full = candidates,
     }

@@ -48,7 +48,11 @@ fn type_arg(s: &str) -> PyResult<TypeSelection> {
     [TypeSelection::I, TypeSelection::II, TypeSelection::Both]
         .into_iter()
         .find(|t| t.name().eq_ignore_ascii_case(s))
-        .ok_or_else(|| bad_input(format!("unknown fixture type '{s}': expected I, II or both")))
+        .ok_or_else(|| {
+            bad_input(format!(
+                "unknown fixture type '{s}': expected I, II or both"
+            ))
+        })
 }
 
 /// One immobilizing fixture: `faces`, `locators`, `locator_centers`,
@@ -137,9 +141,9 @@ impl FixtureStream {
                     }));
                 }
                 Err(RecvTimeoutError::Timeout) => {
-                    let step = py
-                        .check_signals()
-                        .and_then(|_| report(self.progress.as_ref().map(|p| p.bind(py)), &self.ctl));
+                    let step = py.check_signals().and_then(|_| {
+                        report(self.progress.as_ref().map(|p| p.bind(py)), &self.ctl)
+                    });
                     if let Err(e) = step {
                         finish(py, &mut st, &self.ctl, true)?;
                         return Err(e);

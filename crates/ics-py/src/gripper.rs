@@ -218,7 +218,8 @@ fn enumerate(
         &|n| ctl.set(n as u64, total),
         &mut |g| {
             if keep {
-                let ics = with_ics.then(|| GraspIcsSummary::of(GraspIcs::new(part, &g, params).as_ref()));
+                let ics =
+                    with_ics.then(|| GraspIcsSummary::of(GraspIcs::new(part, &g, params).as_ref()));
                 out.push(GraspEntry { grasp: g, ics });
             }
         },
@@ -364,20 +365,29 @@ impl PyCaptureGraph {
         what: &str,
     ) -> PyResult<usize> {
         if let Ok(n) = pose.extract::<usize>() {
-            return self
-                .node(n)
-                .map_err(|_| bad_input(format!("{what} node:{n}: there are only {} nodes", self.graph.nodes.len())));
+            return self.node(n).map_err(|_| {
+                bad_input(format!(
+                    "{what} node:{n}: there are only {} nodes",
+                    self.graph.nodes.len()
+                ))
+            });
         }
         let [x, y, th]: [f64; 3] = pose.extract().map_err(|_| {
-            bad_input(format!("{what}: expected a node id or an (x, y, θ) configuration"))
+            bad_input(format!(
+                "{what}: expected a node id or an (x, y, θ) configuration"
+            ))
         })?;
         if !(x.is_finite() && y.is_finite() && th.is_finite()) {
-            return Err(bad_input(format!("{what}: the configuration must be finite")));
+            return Err(bad_input(format!(
+                "{what}: the configuration must be finite"
+            )));
         }
         self.graph
             .nearest(x, y, th, bottom_face, self.radius)
             .ok_or_else(|| {
-                bad_input(format!("{what}: no configuration rests on face {bottom_face:?}"))
+                bad_input(format!(
+                    "{what}: no configuration rests on face {bottom_face:?}"
+                ))
             })
     }
 }
@@ -441,7 +451,12 @@ impl PyCaptureGraph {
         self.graph.nearest(x, y, theta, bottom_face, self.radius)
     }
     /// A shortest plan (list of nodes, `start` first), or `None`.
-    fn shortest_path(&self, py: Python<'_>, start: usize, goal: usize) -> PyResult<Option<Vec<usize>>> {
+    fn shortest_path(
+        &self,
+        py: Python<'_>,
+        start: usize,
+        goal: usize,
+    ) -> PyResult<Option<Vec<usize>>> {
         let (s, g) = (self.node(start)?, self.node(goal)?);
         let graph = &self.graph;
         Ok(py.detach(|| graph.shortest_path(s, g)))
@@ -509,17 +524,21 @@ fn build_graph(
     let (name, solid, _) = solid_arg(part)?;
     let s = &*solid;
     let want_total = progress.is_some();
-    let built = run_long(py, progress, |ctl| -> Result<Option<(CaptureGraph, f64, f64)>, String> {
-        let (entries, _, grasp_seconds) =
-            enumerate(s, &params, Pruning::Full, false, true, want_total, ctl)?;
-        if ctl.cancelled() {
-            return Ok(None);
-        }
-        let grasps: Vec<_> = entries.into_iter().map(|e| e.grasp).collect();
-        let t = Instant::now();
-        let g = CaptureGraph::build(s, &params, &grasps, EdgeMethod::Dominance);
-        Ok(Some((g, grasp_seconds, t.elapsed().as_secs_f64())))
-    })?
+    let built = run_long(
+        py,
+        progress,
+        |ctl| -> Result<Option<(CaptureGraph, f64, f64)>, String> {
+            let (entries, _, grasp_seconds) =
+                enumerate(s, &params, Pruning::Full, false, true, want_total, ctl)?;
+            if ctl.cancelled() {
+                return Ok(None);
+            }
+            let grasps: Vec<_> = entries.into_iter().map(|e| e.grasp).collect();
+            let t = Instant::now();
+            let g = CaptureGraph::build(s, &params, &grasps, EdgeMethod::Dominance);
+            Ok(Some((g, grasp_seconds, t.elapsed().as_secs_f64())))
+        },
+    )?
     .map_err(bad_input)?;
     let (graph, grasp_seconds, build_seconds) =
         built.ok_or_else(|| internal("the capture graph build was cancelled"))?;

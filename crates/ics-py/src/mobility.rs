@@ -94,7 +94,11 @@ fn mobility(
         if !x.is_finite() {
             return Err(bad_input(format!(
                 "{} {}: not a finite number",
-                if i < p.len() * dim { "contacts" } else { "normals" },
+                if i < p.len() * dim {
+                    "contacts"
+                } else {
+                    "normals"
+                },
                 (i % (p.len() * dim)) / dim
             )));
         }

@@ -97,9 +97,11 @@ pub fn points(x: &Bound<'_, PyAny>, dim: usize, what: &str) -> PyResult<Vec<Vec<
 
 /// The rows of a 2-D array of numbers, whatever their length.
 pub fn rows(x: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vec<f64>>> {
-    plain(x)?
-        .extract()
-        .map_err(|_| bad_input(format!("{what} must be a 2-D array of numbers (one row per point)")))
+    plain(x)?.extract().map_err(|_| {
+        bad_input(format!(
+            "{what} must be a 2-D array of numbers (one row per point)"
+        ))
+    })
 }
 
 fn check_rows(rows: &[Vec<f64>], dim: usize, what: &str) -> PyResult<()> {
@@ -124,7 +126,9 @@ fn faces(x: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<usize>>> {
             f.iter()
                 .map(|&v| {
                     usize::try_from(v).map_err(|_| {
-                        bad_input(format!("faces: face {fi} has the negative vertex index {v}"))
+                        bad_input(format!(
+                            "faces: face {fi} has the negative vertex index {v}"
+                        ))
                     })
                 })
                 .collect()
@@ -315,7 +319,8 @@ fn builtins(py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
     ics_io::library::BUILTINS
         .iter()
         .map(|b| {
-            let v = serde_json::json!({"name": b.name, "kind": b.kind, "description": b.description});
+            let v =
+                serde_json::json!({"name": b.name, "kind": b.kind, "description": b.description});
             crate::record::to_py(py, &v)
         })
         .collect()

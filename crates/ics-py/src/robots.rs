@@ -121,7 +121,9 @@ fn robots_plan(
     let start = pose_arg(start, "start")?;
     let goal = pose_arg(goal, "goal")?;
     if !(safety > 0.0 && safety <= 1.0) {
-        return Err(bad_input(format!("safety must be in (0, 1] (got {safety})")));
+        return Err(bad_input(format!(
+            "safety must be in (0, 1] (got {safety})"
+        )));
     }
     if !(clearance.is_finite() && clearance >= 0.0) {
         return Err(bad_input("clearance must be a finite non-negative number"));
