@@ -1,22 +1,31 @@
 //! `ics`: the command-line front end of inescapable.
 //!
-//! Exit codes: 0 success, 2 bad input (unreadable or invalid files, bad
-//! arguments), 1 internal failure. Errors go to stderr.
+//! Exit codes: 0 success, 1 internal failure (including a failed write to
+//! stdout), 2 bad input (unreadable or invalid files, bad arguments, output
+//! paths that cannot be written; found before computing), 3 no solution
+//! (a planner found no plan). Errors go to stderr.
 
 mod cmd;
 mod error;
 mod json;
+mod legacy;
+mod opts;
+mod out;
 mod progress;
 mod report;
+mod schema;
+mod text;
 
 use clap::{Parser, Subcommand};
-use error::InputError;
 
 /// Plans how to hold parts and move them with guarantees (second-order
 /// immobility and inescapable configuration-space regions).
 #[derive(Parser, Debug)]
 #[command(name = "ics", version, about, long_about = None, propagate_version = true)]
 struct Cli {
+    /// Refuse part, obstacle and case files larger than BYTES (default 1 GiB)
+    #[arg(long, global = true, value_name = "BYTES", default_value_t = ics_io::limits::DEFAULT_MAX_FILE_BYTES)]
+    max_file_size: u64,
     #[command(subcommand)]
     command: Command,
 }
@@ -42,9 +51,12 @@ enum Command {
     Bench(cmd::bench::BenchCommand),
     /// Run every capability on the built-in parts and write an HTML report
     Demo(cmd::demo::DemoArgs),
+    /// Print or write the JSON Schemas of the commands' output (docs/schema/)
+    Schema(cmd::schema::SchemaArgs),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
+    ics_io::limits::set_max_file_bytes(cli.max_file_size);
     match cli.command {
         Command::Part(c) => cmd::part::run(c),
         Command::Mobility(a) => cmd::mobility::run(a),
@@ -54,14 +66,25 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Robots(c) => cmd::robots::run(c),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
+        Command::Schema(a) => cmd::schema::run(a),
     }
 }
 
 fn main() {
+    out::install_signal_handlers();
     std::panic::set_hook(Box::new(|info| {
+        let msg = info.to_string();
         // `ics ... | head`: the reader went away; stop quietly.
-        if info.to_string().contains("Broken pipe") {
+        if msg.contains("Broken pipe") {
             std::process::exit(0);
+        }
+        // A `println!` that could not write (e.g. stdout on a full disk).
+        if let Some(i) = msg.find("failed printing to stdout") {
+            eprintln!(
+                "error: cannot write to stdout{}",
+                &msg[i + 25..].lines().next().unwrap_or("")
+            );
+            std::process::exit(1);
         }
         eprintln!("ics: internal error: {info}");
         eprintln!("This is a bug in ics; please report it with the command that triggered it.");
@@ -70,9 +93,6 @@ fn main() {
     let cli = Cli::parse();
     if let Err(e) = run(cli) {
         eprintln!("error: {e:#}");
-        let input = e
-            .chain()
-            .any(|c| c.is::<InputError>() || c.is::<ics_io::IoError>());
-        std::process::exit(if input { 2 } else { 1 });
+        std::process::exit(error::exit_code(&e));
     }
 }

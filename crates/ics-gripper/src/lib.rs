@@ -37,16 +37,21 @@ mod grasp;
 mod ics;
 mod params;
 mod prune;
+mod report;
 mod sinusoid;
 mod verify;
 
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
-pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
+pub use enumerate::{
+    enumerate_grasps, face_quadruples, for_each_grasp, for_each_grasp_cancellable, GraspCounts,
+    GraspSet,
+};
 pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use params::{GripperParams, Pruning};
+pub use report::{GraspEntry, GraspIcsSummary, GraspReport};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};
