@@ -3,6 +3,8 @@
 //! plate 2; type I: two and two), and the distance ranges of its shell
 //! pruning.
 
+use crate::bounds::{margin_bound, vertical_offsets, UpCone};
+use std::collections::HashMap;
 use crate::faces::{distance_ranges, equilibrium_subfaces, equilibrium_weights};
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::{ConvexPolyhedron, DistanceRange};
@@ -12,13 +14,14 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Which fixture types to plan.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 pub enum TypeSelection {
     /// Type I only.
     I,
     /// Type II only.
     II,
     /// Both (type I first).
+    #[serde(rename = "both")]
     Both,
 }
 
@@ -31,6 +34,13 @@ impl TypeSelection {
             TypeSelection::Both => &[FixtureType::I, FixtureType::II],
         }
     }
+    /// Parse `I`, `II` or `both` (any case).
+    pub fn parse(s: &str) -> Result<TypeSelection, String> {
+        [TypeSelection::I, TypeSelection::II, TypeSelection::Both]
+            .into_iter()
+            .find(|t| t.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| format!("unknown fixture type '{s}': expected I, II or both"))
+    }
     /// `I`, `II` or `both`.
     pub fn name(&self) -> &'static str {
         match self {
@@ -38,6 +48,19 @@ impl TypeSelection {
             TypeSelection::II => "II",
             TypeSelection::Both => "both",
         }
+    }
+}
+
+impl std::str::FromStr for TypeSelection {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        TypeSelection::parse(s)
+    }
+}
+
+impl std::fmt::Display for TypeSelection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -63,6 +86,22 @@ pub struct Assignment {
     /// Centre-distance ranges between the equilibrium sub-faces (P+S);
     /// `None` when the equilibrium LP is infeasible.
     pub subfaces: Option<[[DistanceRange; 4]; 4]>,
+    /// Rule O: whether some up direction makes every plate-1 face face
+    /// down and every plate-2 face face up ([`UpCone`]).
+    pub cone_ok: bool,
+    /// Rule H: intervals of the world height differences `z(c_j) − z(c_i)`
+    /// ([`vertical_offsets`] over the equilibrium sub-faces); `None` when P
+    /// or rule O rejects the assignment.
+    pub offsets_z: Option<[[(Real, Real); 4]; 4]>,
+    /// An upper bound on the immobility margin of its fixtures
+    /// ([`margin_bound`], filled in by [`set_margin_bounds`]); `+∞` when
+    /// none was computed.
+    pub margin_bound: Real,
+    /// For a type I split whose plate 1 does not hold the quadruple's
+    /// smallest face: the index (in the list of [`assignments`]) of its
+    /// plate flip, whose fixtures map onto this one's
+    /// ([`flip_plates`](crate::symmetry::flip_plates)).
+    pub flip_of: Option<usize>,
 }
 
 impl Assignment {
@@ -79,6 +118,10 @@ impl Assignment {
     /// infeasible equilibrium LP).
     pub fn rejected(&self, pruning: Pruning) -> bool {
         pruning == Pruning::Full && self.subfaces.is_none()
+    }
+    /// Whether the exact rules (O, and P) reject the whole assignment.
+    pub fn rejected_exact(&self) -> bool {
+        self.subfaces.is_none() || !self.cone_ok
     }
 }
 
@@ -138,8 +181,8 @@ pub fn assignments(
             let n = f.map(|i| part.normal(i));
             let whole: [Vec<_>; 4] = f.map(|i| part.grown_face_vertices(i, r));
             let shells = distance_ranges(&whole, &n, eps);
-            let sub = equilibrium_subfaces(part, f, l, r, slack)
-                .map(|loops| distance_ranges(&loops, &n, eps));
+            let loops = equilibrium_subfaces(part, f, l, r, slack);
+            let sub = loops.as_ref().map(|lp| distance_ranges(lp, &n, eps));
             let mut out = Vec::new();
             for &kind in types.kinds() {
                 for split in splits(kind) {
@@ -157,22 +200,76 @@ pub fn assignments(
                         }
                         o
                     };
+                    let normals = [0, 1, 2, 3].map(|i| n[perm(i)]);
+                    let plate2 = [0, 1, 2, 3].map(|i| split[perm(i)]);
+                    let cone = UpCone::new(&normals, &plate2);
+                    let cone_ok = cone.may_be_nonempty(tol.angle);
+                    let offsets_z = match (&loops, cone_ok) {
+                        (Some(lp), true) => {
+                            let ordered: [Vec<_>; 4] = [0, 1, 2, 3].map(|i| lp[perm(i)].clone());
+                            Some(vertical_offsets(&cone, &ordered, eps))
+                        }
+                        _ => None,
+                    };
                     out.push(Assignment {
                         kind,
                         faces: [0, 1, 2, 3].map(|i| f[perm(i)]),
-                        plate2: [0, 1, 2, 3].map(|i| split[perm(i)]),
-                        normals: [0, 1, 2, 3].map(|i| n[perm(i)]),
+                        plate2,
+                        normals,
                         offsets: [0, 1, 2, 3].map(|i| part.offset(f[perm(i)]) - r),
                         lambda: [0, 1, 2, 3].map(|i| l[perm(i)]),
                         shells: pick(&shells),
                         subfaces: sub.as_ref().map(pick),
+                        cone_ok,
+                        offsets_z,
+                        margin_bound: Real::INFINITY,
+                        flip_of: None,
                     });
                 }
             }
             out
         })
         .collect();
-    (quads.len() as u64, per_quad.into_iter().flatten().collect())
+    let mut all: Vec<Assignment> = per_quad.into_iter().flatten().collect();
+    // Plate flips of type I: the split whose plate 1 lacks the quadruple's
+    // smallest face is the flip of the split with the plates exchanged.
+    for i in 0..all.len() {
+        if all[i].kind != FixtureType::I || all[i].faces[0] < all[i].faces[2] {
+            continue;
+        }
+        let want = [all[i].faces[2], all[i].faces[3], all[i].faces[0], all[i].faces[1]];
+        all[i].flip_of = all
+            .iter()
+            .position(|b| b.kind == FixtureType::I && b.faces == want);
+    }
+    (quads.len() as u64, all)
+}
+
+/// Fill in [`Assignment::margin_bound`] (one bound per face quadruple,
+/// computed in parallel).
+pub fn set_margin_bounds(part: &ConvexPolyhedron, params: &FixtureParams, asg: &mut [Assignment]) {
+    let slack = 10.0 * params.tol.length_at(part.diameter().max(1.0));
+    let mut quads: Vec<([usize; 4], [Real; 4])> = Vec::new();
+    for a in asg.iter() {
+        let mut order = [0, 1, 2, 3];
+        order.sort_by_key(|&i| a.faces[i]);
+        let key = order.map(|i| a.faces[i]);
+        if !quads.iter().any(|q| q.0 == key) {
+            quads.push((key, order.map(|i| a.lambda[i])));
+        }
+    }
+    let bounds: HashMap<[usize; 4], Real> = quads
+        .par_iter()
+        .map(|(f, l)| {
+            let b = margin_bound(part, f, l, params.locator_radius, slack);
+            (*f, b.unwrap_or(Real::NEG_INFINITY))
+        })
+        .collect();
+    for a in asg.iter_mut() {
+        let mut key = a.faces;
+        key.sort();
+        a.margin_bound = bounds[&key];
+    }
 }
 
 #[cfg(test)]

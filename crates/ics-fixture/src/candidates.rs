@@ -175,9 +175,60 @@ pub struct CandidateScan<'a> {
     /// (the part's smallest vertical extent, less the tolerances): see
     /// [`CandidateScan::delta_floor`].
     pub min_gap: Real,
+    /// Rule H: intervals of the world height differences `z(c_j) − z(c_i)`
+    /// ([`vertical_offsets`](crate::bounds::vertical_offsets)); `None`
+    /// scans without them.
+    pub offsets_z: Option<&'a [[(Real, Real); 4]; 4]>,
+    /// Quarter-turn symmetry: keep only locator-2 hole offsets with
+    /// `x > 0, y ≥ 0` ([`canonical_offset`](crate::symmetry::canonical_offset)).
+    pub quadrant: bool,
 }
 
 impl CandidateScan<'_> {
+    /// A scan without the exact rules or the symmetry reduction (the
+    /// thesis's N, S or P+S).
+    pub fn plain(
+        kind: FixtureType,
+        grid: Grid,
+        ranges: Option<&[[DistanceRange; 4]; 4]>,
+        eps: Real,
+        min_gap: Real,
+    ) -> CandidateScan<'_> {
+        CandidateScan {
+            kind,
+            grid,
+            ranges,
+            eps,
+            min_gap,
+            offsets_z: None,
+            quadrant: false,
+        }
+    }
+
+    /// Rule H for a same-plate pair: whether `z(c_j) − z(c_i) = dz` is
+    /// possible.
+    fn z_ok(&self, i: usize, j: usize, dz: Real) -> bool {
+        match self.offsets_z {
+            Some(z) => dz >= z[i][j].0 && dz <= z[i][j].1,
+            None => true,
+        }
+    }
+
+    /// Rule H for a cross-plate pair `i` (plate 1, centre height `zi`) and
+    /// `j` (plate 2, centre height `δ − drop`): the δ interval.
+    fn z_window(&self, i: usize, j: usize, zi: Real, drop: Real) -> (Real, Real) {
+        match self.offsets_z {
+            Some(z) => (z[i][j].0 + zi + drop, z[i][j].1 + zi + drop),
+            None => (Real::NEG_INFINITY, Real::INFINITY),
+        }
+    }
+
+    fn keep_second(&self, [x, y, h]: [i64; 3]) -> bool {
+        (x, y) != (0, 0)
+            && (!self.quadrant || crate::symmetry::canonical_offset(x, y))
+            && self.z_ok(0, 1, h as Real * self.grid.step)
+    }
+
     /// The smallest δ a fixture can have once the largest relative height
     /// on plate 1 is `max1` and on plate 2 at most `max2`: in the most open
     /// realization ([`plate_levels`](crate::enumerate::plate_levels)) the
@@ -205,7 +256,7 @@ impl CandidateScan<'_> {
                 for h in bounds.min[2]..=bounds.max[2] {
                     for y in bounds.min[1]..=bounds.max[1] {
                         for x in bounds.min[0]..=bounds.max[0] {
-                            if (x, y) != (0, 0) {
+                            if self.keep_second([x, y, h]) {
                                 out.push([x, y, h]);
                             }
                         }
@@ -218,7 +269,7 @@ impl CandidateScan<'_> {
                     &g.lattice3(),
                     &bounds,
                     |[x, y, h]| {
-                        if (x, y) != (0, 0) {
+                        if self.keep_second([x, y, h]) {
                             out.push([x, y, h]);
                         }
                     },
@@ -257,13 +308,20 @@ impl CandidateScan<'_> {
             max: [xh, yh, hh],
         };
         let mut l3s: Vec<[i64; 3]> = Vec::new();
-        let ok3 = |x: i64, y: i64| (x, y) != (0, 0) && (x, y) != (x2, y2);
+        let z2 = h2 as Real * g.step;
+        let ok3 = |x: i64, y: i64, h: i64| {
+            let z3 = h as Real * g.step;
+            (x, y) != (0, 0)
+                && (x, y) != (x2, y2)
+                && self.z_ok(0, 2, z3)
+                && self.z_ok(1, 2, z3 - z2)
+        };
         match self.ranges {
             None => {
                 for h in hl..=hh {
                     for y in yl..=yh {
                         for x in xl..=xh {
-                            if ok3(x, y) {
+                            if ok3(x, y, h) {
                                 l3s.push([x, y, h]);
                             }
                         }
@@ -276,7 +334,7 @@ impl CandidateScan<'_> {
                     &g.lattice3(),
                     &bounds3,
                     |[x, y, h]| {
-                        if ok3(x, y) {
+                        if ok3(x, y, h) {
                             l3s.push([x, y, h]);
                         }
                     },
@@ -337,10 +395,19 @@ impl CandidateScan<'_> {
                     };
                     let mut cells = Vec::new();
                     scan_shells2(&discs, &g.lattice2(), &b2, |c| cells.push(c));
+                    let lo = self.delta_floor(h2.max(h3).max(0), 0);
+                    let window = [
+                        self.z_window(0, 3, 0.0, 0.0),
+                        self.z_window(1, 3, c2.z, 0.0),
+                        self.z_window(2, 3, c3.z, 0.0),
+                    ];
                     for [x, y] in cells {
                         let p = g.point(x, y, 0.0);
-                        let lo = self.delta_floor(h2.max(h3).max(0), 0);
-                        if !delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps).is_empty() {
+                        let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
+                        for w in &window {
+                            intersect(&mut z, &[*w]);
+                        }
+                        if !z.is_empty() {
                             emit(x, y);
                         }
                     }
@@ -375,12 +442,16 @@ impl CandidateScan<'_> {
                 };
                 let mut cells = Vec::new();
                 scan_shells2(&discs, &g.lattice2(), &b2, |c| cells.push(c));
+                // Plate 2's largest relative height is not known yet: take
+                // the most permissive (0, the first locator's).
+                let lo = self.delta_floor(h2.max(0), 0);
+                let window = [self.z_window(0, 2, 0.0, 0.0), self.z_window(1, 2, c2.z, 0.0)];
                 for [x, y] in cells {
                     let p = g.point(x, y, 0.0);
-                    // Plate 2's largest relative height is not known yet:
-                    // take the most permissive (0, the first locator's).
-                    let lo = self.delta_floor(h2.max(0), 0);
-                    let z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
+                    let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
+                    for w in &window {
+                        intersect(&mut z, &[*w]);
+                    }
                     if !z.is_empty() {
                         l3s.push(([x, y], z));
                     }
@@ -440,7 +511,7 @@ impl CandidateScan<'_> {
                     };
                     let mut l4s = Vec::new();
                     scan_shells3(&[shell(c3, &r[2][3])], &g.lattice3(), &b3, |[x, y, k]| {
-                        if (x, y) != (x3, y3) {
+                        if (x, y) != (x3, y3) && self.z_ok(2, 3, k as Real * g.step) {
                             l4s.push([x, y, -k]);
                         }
                     });
@@ -448,9 +519,12 @@ impl CandidateScan<'_> {
                     for [x, y, h4] in l4s {
                         let p = g.point(x, y, 0.0);
                         let lo = self.delta_floor(h2.max(0), h4.max(0));
-                        let mut z =
-                            delta_spans(&shells, p.x, p.y, h4 as Real * g.step, lo, self.eps);
+                        let drop = h4 as Real * g.step;
+                        let mut z = delta_spans(&shells, p.x, p.y, drop, lo, self.eps);
                         intersect(&mut z, &z3);
+                        for w in [self.z_window(0, 3, 0.0, drop), self.z_window(1, 3, c2.z, drop)] {
+                            intersect(&mut z, &[w]);
+                        }
                         if !z.is_empty() {
                             emit(x, y, h4);
                         }
@@ -530,13 +604,7 @@ mod tests {
                     want,
                     "{kind:?} K={k} H={h}"
                 );
-                let scan = CandidateScan {
-                    kind,
-                    grid: grid(k, h),
-                    ranges: None,
-                    eps: 0.0,
-                    min_gap: 0.0,
-                };
+                let scan = CandidateScan::plain(kind, grid(k, h), None, 0.0, 0.0);
                 assert_eq!(scan.count(), want, "{kind:?} K={k} H={h} box scan");
             }
         }
@@ -625,20 +693,8 @@ mod tests {
                 }
                 let g = grid(3, 3);
                 let min_gap = rng.uniform(0.0, 3.0);
-                let shells = CandidateScan {
-                    kind,
-                    grid: g,
-                    ranges: Some(&r),
-                    eps: 1e-12,
-                    min_gap,
-                };
-                let boxed = CandidateScan {
-                    kind,
-                    grid: g,
-                    ranges: None,
-                    eps: 1e-12,
-                    min_gap,
-                };
+                let shells = CandidateScan::plain(kind, g, Some(&r), 1e-12, min_gap);
+                let boxed = CandidateScan::plain(kind, g, None, 1e-12, min_gap);
                 let mut got = Vec::new();
                 for l2 in shells.second_locators() {
                     shells.for_each(l2, &mut |c| got.push(c.locators));

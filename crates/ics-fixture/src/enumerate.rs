@@ -16,20 +16,22 @@
 
 use crate::assignment::{assignments, Assignment, TypeSelection};
 use crate::candidates::{box_count, Candidate, CandidateScan, Grid};
+use crate::engine::{execute, plan, RunOptions};
 use crate::fixture::Fixture;
 use crate::params::{FixtureError, FixtureParams};
-use crate::pose::{solve_pose, PoseProblem, PoseSolution};
+use crate::pose::{PoseProblem, PoseSolution};
 use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::{Point3, Real, Vector3};
 use ics_core::mobility::{curvature_matrix3, stability3, SphereContact};
 use ics_core::Pruning;
 use rayon::prelude::*;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// Counts reported with an enumeration (the columns of Table 3.1 and
 /// more).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 pub struct FixtureCounts {
     /// Face quadruples in essential equilibrium (step 1).
     pub face_quadruples: u64,
@@ -37,18 +39,36 @@ pub struct FixtureCounts {
     /// the plate and height ranges, one locator per hole.
     pub candidates_none: u64,
     /// Configurations satisfying the shell constraints of the whole faces
-    /// (S).
-    pub candidates_shells: u64,
+    /// (S, Table 3.1); `None` unless counted (`--table-counts`, or a run
+    /// with `--pruning shells`).
+    pub candidates_shells: Option<u64>,
     /// Configurations satisfying the shell constraints of the equilibrium
-    /// sub-faces (P+S).
-    pub candidates_full: u64,
-    /// Pose systems solved (the candidates of the pruning mode used, when
-    /// solving).
+    /// sub-faces (P+S, Table 3.1); `None` unless counted
+    /// (`--table-counts`).
+    pub candidates_full: Option<u64>,
+    /// Configurations meeting every test of the run's pruning mode before
+    /// the pose solve (with `full`: P+S and the exact rules O and H), the
+    /// symmetric images included.
+    pub candidates: u64,
+    /// Pose systems solved: one per candidate, up to the symmetry of the
+    /// device (a quarter of them, an eighth for type I).
     pub systems_solved: u64,
-    /// Real poses found (at most four per system).
+    /// Real poses found by the solved systems (at most four per system).
     pub real_poses: u64,
-    /// Immobilizing fixtures.
+    /// Immobilizing fixtures, the symmetric images included.
     pub fixtures: u64,
+}
+
+impl FixtureCounts {
+    /// Add the additive counts of another part of the same run (a shard);
+    /// the global ones (`face_quadruples`, `candidates_none`, the table
+    /// counts) are kept.
+    pub fn add(&mut self, o: &FixtureCounts) {
+        self.candidates += o.candidates;
+        self.systems_solved += o.systems_solved;
+        self.real_poses += o.real_poses;
+        self.fixtures += o.fixtures;
+    }
 }
 
 /// What to enumerate.
@@ -245,38 +265,13 @@ pub fn check_pose(
     })
 }
 
-/// The result of one unit of work.
-#[derive(Default)]
-struct UnitResult {
-    candidates: u64,
-    real_poses: u64,
-    fixtures: Vec<Fixture>,
-}
-
-fn solve_unit(
-    ctx: &CheckContext,
-    a: &Assignment,
-    scan: &CandidateScan,
-    l2: [i64; 3],
-) -> UnitResult {
-    let mut out = UnitResult::default();
-    scan.for_each(l2, &mut |c| {
-        out.candidates += 1;
-        let sols = solve_pose(&pose_problem(a, c));
-        out.real_poses += sols.len() as u64;
-        for s in &sols {
-            if let Some(f) = check_pose(ctx, a, c, s) {
-                out.fixtures.push(f);
-            }
-        }
-    });
-    out
-}
-
 /// Enumerate every immobilizing fixture of a convex polyhedron (§3.4).
-/// Fixtures are passed to `sink` in a deterministic order (assignment,
-/// then locator 2, 3, 4 in scan order, then δ); `progress(done, total)`
-/// reports units of work. Returns the counts.
+/// Fixtures are passed to `sink` in a deterministic order (units of work
+/// in processing order, see [`crate::work::units`]; within a unit,
+/// locators 3 and 4 in scan order, then δ, then the symmetric images);
+/// `progress(done, total)` reports estimated candidates. Returns the
+/// counts. The exact rules and the symmetry reduction are used for every
+/// pruning mode but `none` ([`RunOptions`] chooses otherwise).
 ///
 /// ```
 /// use ics_fixture::{enumerate_fixtures, FixtureParams, SearchOptions, TypeSelection};
@@ -287,8 +282,8 @@ fn solve_unit(
 /// let mut found = Vec::new();
 /// let counts = enumerate_fixtures(&part, &params, &opts, &mut |f| found.push(f), &|_, _| {}).unwrap();
 /// assert_eq!(counts.fixtures as usize, found.len());
-/// assert!(counts.candidates_full <= counts.candidates_shells);
-/// assert!(counts.candidates_shells <= counts.candidates_none);
+/// assert!(counts.systems_solved * 4 == counts.candidates);
+/// assert!(counts.candidates <= counts.candidates_none);
 /// assert!(found.iter().all(|f| f.immobility_margin > 0.0));
 /// ```
 pub fn enumerate_fixtures(
@@ -314,116 +309,66 @@ pub fn enumerate_fixtures_cancellable(
     progress: &(dyn Fn(u64, u64) + Sync),
     cancel: &AtomicBool,
 ) -> Result<FixtureCounts, FixtureError> {
-    params.validate()?;
-    if part.face_count() < 4 {
-        return Err(FixtureError::InvalidParameter(format!(
-            "the part has {} faces; a four-locator fixture needs at least 4",
-            part.face_count()
-        )));
+    let run = RunOptions {
+        cancel: Some(cancel),
+        ..RunOptions::for_pruning(opts.pruning)
+    };
+    let p = plan(part, params, opts, &run)?;
+    Ok(execute(part, params, opts, &run, &p, sink, progress)?.counts)
+}
+
+/// The number of box (N) configurations of some assignments.
+pub(crate) fn count_none(asg: &[Assignment], params: &FixtureParams) -> u64 {
+    asg.iter()
+        .map(|a| box_count(a.kind, params.grid, params.heights))
+        .sum()
+}
+
+/// The thesis's candidate counts of a pruning mode (Table 3.1), by plain
+/// scans of every assignment (no rules, no symmetry), in parallel.
+pub fn count_candidates(
+    part: &ConvexPolyhedron,
+    params: &FixtureParams,
+    asg: &[Assignment],
+    pruning: Pruning,
+) -> u64 {
+    if pruning == Pruning::None {
+        return count_none(asg, params);
     }
-    let (nq, asg) = assignments(part, params, opts.types);
     let grid = Grid::new(params);
-    let eps = 10.0 * params.tol.length_at(part.diameter());
-    let ctx = CheckContext::new(part, params);
-    let min_gap = min_vertical_extent(part) - 2.0 * ctx.tol_len - eps;
-    fn scan_of(
-        a: &Assignment,
-        pruning: Pruning,
-        grid: Grid,
-        eps: Real,
-        min_gap: Real,
-    ) -> CandidateScan<'_> {
-        CandidateScan {
-            kind: a.kind,
-            grid,
-            ranges: a.ranges(pruning),
-            eps,
-            min_gap,
-        }
-    }
-    let mut counts = FixtureCounts {
-        face_quadruples: nq,
-        candidates_none: asg
-            .iter()
-            .map(|a| box_count(a.kind, params.grid, params.heights))
-            .sum(),
-        ..FixtureCounts::default()
-    };
-    // Candidate counts of the modes not being solved.
-    let count_mode = |pruning: Pruning| -> u64 {
-        asg.par_iter()
-            .map(|a| {
-                if a.rejected(pruning) {
-                    0
-                } else {
-                    scan_of(a, pruning, grid, eps, min_gap).count()
-                }
-            })
-            .sum()
-    };
-    for pruning in [Pruning::Shells, Pruning::Full] {
-        if opts.solve && pruning == opts.pruning {
-            continue;
-        }
-        let n = count_mode(pruning);
-        match pruning {
-            Pruning::Shells => counts.candidates_shells = n,
-            _ => counts.candidates_full = n,
-        }
-    }
-    if !opts.solve {
-        return Ok(counts);
-    }
-    // Units: (assignment, locator 2).
-    let mut units: Vec<(usize, [i64; 3])> = Vec::new();
-    for (i, a) in asg.iter().enumerate() {
-        if a.rejected(opts.pruning) {
-            continue;
-        }
-        for l2 in scan_of(a, opts.pruning, grid, eps, min_gap).second_locators() {
-            units.push((i, l2));
-        }
-    }
-    let total = units.len() as u64;
-    let done = AtomicU64::new(0);
-    progress(0, total);
-    let chunk = 256.max(rayon::current_num_threads() * 16);
-    let mut candidates = 0;
-    for block in units.chunks(chunk) {
-        if cancel.load(Ordering::Relaxed) {
-            break;
-        }
-        let results: Vec<UnitResult> = block
-            .par_iter()
-            .map(|&(i, l2)| {
-                if cancel.load(Ordering::Relaxed) {
-                    return UnitResult::default();
-                }
-                let a = &asg[i];
-                let r = solve_unit(&ctx, a, &scan_of(a, opts.pruning, grid, eps, min_gap), l2);
-                let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                progress(d, total);
-                r
-            })
-            .collect();
-        for r in results {
-            candidates += r.candidates;
-            counts.real_poses += r.real_poses;
-            counts.fixtures += r.fixtures.len() as u64;
-            for f in r.fixtures {
-                sink(f);
+    let eps = scan_eps(part, params);
+    let gap = min_gap(part, params);
+    asg.par_iter()
+        .map(|a| {
+            if a.rejected(pruning) {
+                0
+            } else {
+                CandidateScan::plain(a.kind, grid, a.ranges(pruning), eps, gap).count()
             }
-        }
-    }
-    counts.systems_solved = candidates;
-    match opts.pruning {
-        Pruning::None => {
-            debug_assert!(cancel.load(Ordering::Relaxed) || candidates == counts.candidates_none)
-        }
-        Pruning::Shells => counts.candidates_shells = candidates,
-        Pruning::Full => counts.candidates_full = candidates,
-    }
-    Ok(counts)
+        })
+        .sum()
+}
+
+/// The slack of the shell tests: 10 × the length tolerance at the part's
+/// size.
+pub fn scan_eps(part: &ConvexPolyhedron, params: &FixtureParams) -> Real {
+    10.0 * params.tol.length_at(part.diameter())
+}
+
+/// The lower bound on the plate gap used by the scans
+/// ([`CandidateScan::min_gap`]).
+pub fn min_gap(part: &ConvexPolyhedron, params: &FixtureParams) -> Real {
+    let ctx = CheckContext::new(part, params);
+    min_vertical_extent(part) - 2.0 * ctx.tol_len - scan_eps(part, params)
+}
+
+/// The face assignments of a run ([`assignments`]).
+pub fn run_assignments(
+    part: &ConvexPolyhedron,
+    params: &FixtureParams,
+    types: TypeSelection,
+) -> (u64, Vec<Assignment>) {
+    assignments(part, params, types)
 }
 
 /// All the fixtures of [`enumerate_fixtures`], collected.

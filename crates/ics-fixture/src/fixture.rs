@@ -2,11 +2,14 @@
 
 use crate::params::FixtureType;
 use ics_core::math::{Point3, Pose3, Real};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A locator: its plate (1 or 2), hole `cell` and height index, relative
 /// to locator 1 (plate 1, cell [0, 0], height 0).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 pub struct Locator {
     /// 1 or 2.
     pub plate: u8,
@@ -20,7 +23,7 @@ pub struct Locator {
 /// the part's pose. World frame: plate 1 at z = 0, plate 2 at z = δ facing
 /// down; a plate-1 locator of height h has its centre at z = h·step, a
 /// plate-2 locator at z = δ − h·step.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Fixture {
     /// Type I or II.
     pub kind: FixtureType,
@@ -30,12 +33,16 @@ pub struct Fixture {
     /// The locators, in the order of `faces`.
     pub locators: [Locator; 4],
     /// Locator sphere centres (world).
+    #[schemars(with = "[[f64; 3]; 4]")]
     pub locator_centers: [Point3; 4],
-    /// δ.
+    /// δ: the height of the first plate-2 locator's centre above locator
+    /// 1's (relative; may be negative, the physical gap between the plates
+    /// is positive).
     pub plate_separation: Real,
     /// The pose (part → world).
     pub pose: Pose3,
     /// Contact points on the part's surface (world frame).
+    #[schemars(with = "[[f64; 3]; 4]")]
     pub contacts: [Point3; 4],
     /// Equilibrium weights (sum 1).
     pub equilibrium_weights: [Real; 4],

@@ -14,26 +14,40 @@
 //!   generalized eigenproblem (at most four real poses).
 //! * [`system`]: the thesis's degree-64 formulation (§3.4.3), solved by
 //!   homotopy continuation, as the reference.
-//! * [`enumerate`]: the whole algorithm, in parallel.
+//! * [`bounds`]: exact rules computed per assignment (orientation cone,
+//!   vertical offsets, margin bounds).
+//! * [`symmetry`]: the quarter turns and the plate flip of the device.
+//! * [`work`]: units of work, cost estimates, shards.
+//! * [`engine`]: planning and the streaming parallel run.
+//! * [`enumerate`]: pose checks and the whole algorithm.
+//! * [`report`]: the typed results (`ics fixture`, shard files).
 //! * [`verify`]: an independent re-check of a fixture.
 //! * [`planted`]: random pose problems with a known solution.
 
 pub mod assignment;
+pub mod bounds;
 pub mod candidates;
+pub mod engine;
 pub mod enumerate;
 pub mod faces;
 pub mod fixture;
 pub mod params;
 pub mod planted;
 pub mod pose;
+pub mod report;
+pub mod symmetry;
 pub mod system;
 pub mod verify;
+pub mod work;
 
 pub use assignment::{Assignment, TypeSelection};
 pub use enumerate::{
     all_fixtures, enumerate_fixtures, enumerate_fixtures_cancellable, FixtureCounts, FixtureSet,
     SearchOptions,
 };
+pub use engine::{execute, plan, Plan, RunOptions, RunOutcome, StopReason};
 pub use fixture::{Fixture, Locator};
+pub use report::{DeviceReport, FixtureEntry, FixtureReport, ShardHeader, ShardTrailer};
+pub use work::Shard;
 pub use ics_core::Pruning;
 pub use params::{FixtureError, FixtureParams, FixtureType};

@@ -2,6 +2,7 @@
 
 use ics_core::math::Real;
 use ics_core::Tolerances;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -11,10 +12,15 @@ pub enum FixtureError {
     /// A parameter is out of range.
     #[error("invalid fixture parameter: {0}")]
     InvalidParameter(String),
+    /// A fixture failed the independent re-check (an internal error).
+    #[error("internal error: {0}")]
+    Verification(String),
 }
 
 /// Which locators go on which plate (Fig. 3.1).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
 pub enum FixtureType {
     /// Two locators on each plate.
     I,
@@ -46,7 +52,7 @@ impl FixtureType {
 ///
 /// Defaults (grid 4, heights 10, pitch 1, height step 1, radius 0.25)
 /// suit the built-in solids, about 4 pitches across.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct FixtureParams {
     /// K: each plate has K × K holes.
     pub grid: usize,
@@ -58,7 +64,9 @@ pub struct FixtureParams {
     pub height_step: Real,
     /// Radius of a locator's spherical tip.
     pub locator_radius: Real,
-    /// Numerical tolerances.
+    /// Numerical tolerances (not part of the output).
+    #[serde(skip, default)]
+    #[schemars(skip)]
     pub tol: Tolerances,
 }
 
@@ -101,6 +109,13 @@ impl FixtureParams {
             return bad(format!(
                 "locator radius must be non-negative, got {}",
                 self.locator_radius
+            ));
+        }
+        if 2.0 * self.locator_radius >= self.pitch {
+            return bad(format!(
+                "locator radius {} does not fit the hole pitch {}: locators in neighbouring holes \
+                 would overlap (the radius must be less than half the pitch)",
+                self.locator_radius, self.pitch
             ));
         }
         Ok(())

@@ -43,21 +43,36 @@ fn pruning_modes_give_identical_fixture_sets() {
         .collect();
     let keys: Vec<Vec<_>> = sets
         .iter()
-        .map(|s| s.fixtures.iter().map(key).collect())
+        .map(|s| {
+            let mut k: Vec<_> = s.fixtures.iter().map(key).collect();
+            k.sort();
+            k
+        })
         .collect();
     assert!(!keys[0].is_empty());
-    // Same fixtures, in the same order (all modes scan in the same order).
     assert_eq!(keys[0], keys[1], "N vs S");
     assert_eq!(keys[1], keys[2], "S vs P+S");
-    let c = sets[0].counts;
-    assert_eq!(c.systems_solved, c.candidates_none);
-    assert!(c.candidates_shells <= c.candidates_none);
-    assert!(c.candidates_full <= c.candidates_shells);
+    // N solves the whole box; S solves a quarter (an eighth for type I)
+    // of the S candidates, whose count it derives exactly; P+S with the
+    // exact rules solves no more than S.
+    let [n, sh, full] = [sets[0].counts, sets[1].counts, sets[2].counts];
+    assert_eq!(n.systems_solved, n.candidates_none);
+    assert_eq!(n.candidates, n.candidates_none);
+    assert_eq!(sh.candidates_shells, Some(sh.candidates));
+    assert!(sh.candidates <= n.candidates_none);
+    assert!(full.candidates <= sh.candidates);
+    assert!(4 * sh.systems_solved <= sh.candidates && sh.candidates <= 8 * sh.systems_solved);
+    assert!(full.systems_solved <= sh.systems_solved);
     for s in &sets[1..] {
-        assert_eq!(s.counts.candidates_none, c.candidates_none);
-        assert_eq!(s.counts.candidates_shells, c.candidates_shells);
-        assert_eq!(s.counts.candidates_full, c.candidates_full);
+        assert_eq!(s.counts.candidates_none, n.candidates_none);
+        assert_eq!(s.counts.fixtures, n.fixtures);
     }
+    // The symmetry-derived S count equals the plain scan's.
+    let (_, asg) = assignments(&part, &p, TypeSelection::Both);
+    assert_eq!(
+        sh.candidates,
+        ics_fixture::enumerate::count_candidates(&part, &p, &asg, Pruning::Shells)
+    );
 }
 
 #[test]
@@ -81,6 +96,9 @@ fn pruning_modes_agree_on_the_decahedron() {
         .map(key)
         .collect();
     assert!(!a.is_empty());
+    let (mut a, mut b) = (a, b);
+    a.sort();
+    b.sort();
     assert_eq!(a, b);
 }
 
@@ -302,13 +320,7 @@ fn solver_finds_every_pose_of_real_candidates() {
         })
     };
     for a in asg.iter().step_by((asg.len() / 20).max(1)).take(20) {
-        let scan = CandidateScan {
-            kind: a.kind,
-            grid: Grid::new(&p),
-            ranges: a.ranges(Pruning::Shells),
-            eps: 1e-9,
-            min_gap: 0.0,
-        };
+        let scan = CandidateScan::plain(a.kind, Grid::new(&p), a.ranges(Pruning::Shells), 1e-9, 0.0);
         let mut cands = Vec::new();
         for l2 in scan.second_locators() {
             scan.for_each(l2, &mut |c| cands.push(*c));
