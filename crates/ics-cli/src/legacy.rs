@@ -8,9 +8,6 @@ use ics_gripper::{enumerate_grasps, GraspSet, GripperParams, Pruning};
 use serde_json::Value;
 use std::time::Instant;
 
-/// The pruning argument (now the library enum, parsed with `FromStr`).
-pub type PruningArg = Pruning;
-
 /// Enumerate grasps with a progress bar; returns the set and the seconds.
 pub fn plan(
     part: &ConvexPolyhedron,

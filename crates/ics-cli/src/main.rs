@@ -14,6 +14,7 @@ mod out;
 mod progress;
 mod report;
 mod schema;
+mod shared;
 mod text;
 
 use clap::{Parser, Subcommand};

@@ -17,6 +17,7 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             schema_for!(Document<'static, ics_core::mobility::MobilityReport>),
         ),
         ("grasp", schema_for!(Document<'static, ics_gripper::GraspReport>)),
+        ("fixture", schema_for!(Document<'static, ics_fixture::FixtureReport>)),
     ]
 }
 

@@ -7,7 +7,11 @@ use ics_core::homotopy::HomotopyOptions;
 use ics_fixture::planted::planted_problem;
 use ics_fixture::pose::{solve_pose, PoseProblem};
 use ics_fixture::system::{reference_solutions, ThesisSystem};
-use ics_fixture::{enumerate_fixtures, FixtureParams, Pruning, SearchOptions, TypeSelection};
+use ics_core::geometry::ConvexPolyhedron;
+use ics_fixture::{
+    enumerate_fixtures, execute, plan, FixtureCounts, FixtureParams, FixtureType, Pruning,
+    RunOptions, SearchOptions, Shard, TypeSelection,
+};
 use rayon::prelude::*;
 use std::process::Command;
 use std::time::Instant;
@@ -15,18 +19,42 @@ use std::time::Instant;
 /// Arguments of `ics bench fixture`.
 #[derive(Args, Debug)]
 pub struct FixtureBench {
-    /// Largest grid size (the rows run K = 3..max)
+    /// Largest grid of the tetrahedron's rows (K = 3..max, 3 to 12)
     #[arg(long, default_value_t = 6)]
     pub max_grid: usize,
-    /// Locator heights
+    /// Locator heights of the tetrahedron's rows
     #[arg(long, default_value_t = 10)]
     pub heights: usize,
     /// Scale the built-in tetrahedron by this factor
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
-    /// Only count candidates (skip the complete enumerations)
+    /// Only count candidates (Table 3.1; skip the enumerations)
     #[arg(long)]
     pub counts_only: bool,
+    /// The machined block of issue 15 (25 mm pitch, 6 heights 10 mm apart, locator radius 6 mm)
+    #[arg(long, default_value = "data/parts/block.stl")]
+    pub block: String,
+    /// Largest grid of the block's rows (K = 3..max; 0 skips the block, at most 12)
+    #[arg(long, default_value_t = 6)]
+    pub block_max_grid: usize,
+    /// Also time the thesis's algorithm (no exact rules, no symmetry) on the block up to this grid (0: never)
+    #[arg(long, default_value_t = 4)]
+    pub block_old_grid: usize,
+    /// Skip the thesis's algorithm on the tetrahedron (the old/new ratio)
+    #[arg(long)]
+    pub skip_old: bool,
+    /// Block grid of the shard measurements (1 against 2 local shards, one thread each; 0 skips)
+    #[arg(long, default_value_t = 5)]
+    pub shard_grid: usize,
+    /// Block grid of the projection to many cores (0 skips)
+    #[arg(long, default_value_t = 8)]
+    pub project_grid: usize,
+    /// Number of shards (cores) of the projection
+    #[arg(long, default_value_t = 100)]
+    pub project_shards: usize,
+    /// Shards actually run (one thread each) to measure the cost per estimated candidate
+    #[arg(long, default_value_t = 3)]
+    pub project_sample: usize,
 }
 
 /// Arguments of `ics bench pose`.
@@ -47,10 +75,115 @@ fn threads() -> usize {
     rayon::current_num_threads()
 }
 
-pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
-    if !(a.scale.is_finite() && a.scale > 0.0) {
-        crate::bad_input!("--scale must be positive");
+/// The device of issue 15 for the block: 25 mm pitch, 6 heights 10 mm
+/// apart, locator radius 6 mm.
+pub fn block_params(grid: usize) -> FixtureParams {
+    FixtureParams {
+        grid,
+        heights: 6,
+        pitch: 25.0,
+        height_step: 10.0,
+        locator_radius: 6.0,
+        ..FixtureParams::default()
     }
+}
+
+/// One complete enumeration: counts, fixtures by type, seconds, and the
+/// time to the first fixture.
+struct Timed {
+    counts: FixtureCounts,
+    by_type: (u64, u64),
+    secs: f64,
+    first: Option<f64>,
+}
+
+fn enumerate(
+    part: &ConvexPolyhedron,
+    p: &FixtureParams,
+    reductions: bool,
+    shard: Shard,
+) -> anyhow::Result<Timed> {
+    let opts = SearchOptions {
+        types: TypeSelection::Both,
+        pruning: Pruning::Full,
+        solve: true,
+    };
+    let run = RunOptions {
+        reductions,
+        shard,
+        ..RunOptions::for_pruning(Pruning::Full)
+    };
+    let t = Instant::now();
+    let planned = plan(part, p, &opts, &run)?;
+    let (mut n1, mut n2) = (0u64, 0u64);
+    let mut first = None;
+    let o = execute(
+        part,
+        p,
+        &opts,
+        &run,
+        &planned,
+        &mut |f| {
+            if first.is_none() {
+                first = Some(t.elapsed().as_secs_f64());
+            }
+            if f.kind == FixtureType::I {
+                n1 += 1
+            } else {
+                n2 += 1
+            }
+        },
+        &|_, _| {},
+    )?;
+    Ok(Timed {
+        counts: o.counts,
+        by_type: (n1, n2),
+        secs: t.elapsed().as_secs_f64(),
+        first,
+    })
+}
+
+fn per_fixture(c: &FixtureCounts) -> f64 {
+    c.systems_solved as f64 / c.fixtures.max(1) as f64
+}
+
+pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
+    // Every argument is checked before anything is printed.
+    if !(a.scale.is_finite() && a.scale > 0.0) {
+        crate::bad_input!("--scale must be positive, got {}", a.scale);
+    }
+    if !(3..=12).contains(&a.max_grid) {
+        crate::bad_input!("--max-grid must be between 3 and 12, got {}", a.max_grid);
+    }
+    let tet_params = |k: usize| FixtureParams {
+        grid: k,
+        heights: a.heights,
+        ..FixtureParams::default()
+    };
+    if let Err(e) = tet_params(a.max_grid).validate() {
+        crate::bad_input!("{e}");
+    }
+    if a.block_max_grid == 1 || a.block_max_grid == 2 || a.block_max_grid > 12 {
+        crate::bad_input!("--block-max-grid must be 0 (skip) or between 3 and 12, got {}", a.block_max_grid);
+    }
+    if a.project_grid != 0 && (a.project_grid < 3 || a.project_grid > 20) {
+        crate::bad_input!("--project-grid must be 0 (skip) or between 3 and 20, got {}", a.project_grid);
+    }
+    if a.project_grid != 0 && (a.project_shards < 2 || a.project_sample == 0 || a.project_sample > a.project_shards) {
+        crate::bad_input!(
+            "--project-shards must be at least 2 and --project-sample between 1 and --project-shards (got {} and {})",
+            a.project_shards,
+            a.project_sample
+        );
+    }
+    if a.shard_grid != 0 && !(3..=12).contains(&a.shard_grid) {
+        crate::bad_input!("--shard-grid must be 0 (skip) or between 3 and 12, got {}", a.shard_grid);
+    }
+    let block = if a.block_max_grid > 0 || a.shard_grid > 0 || a.project_grid > 0 {
+        Some(ics_io::load_polyhedron(&a.block)?.1)
+    } else {
+        None
+    };
     let (_, part) = ics_io::load_polyhedron("tetrahedron")?;
     let part = part.scaled(a.scale);
     println!(
@@ -62,15 +195,12 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
     println!();
     println!("Table 3.1 (candidates per pruning mode):");
     println!();
-    println!("| K | type | N | S | P+S | count time (s) |");
-    println!("|---|---|---|---|---|---|");
-    let grids: Vec<usize> = (3..=a.max_grid.max(3)).collect();
+    println!("| K | type | N | S | P+S | P+S and the exact rules | count time (s) |");
+    println!("|---|---|---|---|---|---|---|");
+    let grids: Vec<usize> = (3..=a.max_grid).collect();
+    let opt = |v: Option<u64>| v.map(|x| x.to_string()).unwrap_or_else(|| "-".into());
     for &k in &grids {
-        let p = FixtureParams {
-            grid: k,
-            heights: a.heights,
-            ..FixtureParams::default()
-        };
+        let p = tet_params(k);
         for t in [TypeSelection::II, TypeSelection::Both] {
             let s = Instant::now();
             let opts = SearchOptions {
@@ -80,11 +210,12 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
             };
             let c = enumerate_fixtures(&part, &p, &opts, &mut |_| {}, &|_, _| {})?;
             println!(
-                "| {k} | {} | {} | {} | {} | {:.2} |",
+                "| {k} | {} | {} | {} | {} | {} | {:.2} |",
                 t.name(),
                 c.candidates_none,
-                c.candidates_shells,
-                c.candidates_full,
+                opt(c.candidates_shells),
+                opt(c.candidates_full),
+                c.candidates,
                 s.elapsed().as_secs_f64()
             );
         }
@@ -95,48 +226,194 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
         return Ok(());
     }
     println!();
-    println!("Complete enumerations (P+S, both types; every candidate solved):");
+    println!("Complete enumerations of the tetrahedron (P+S, both types), the thesis's algorithm (every P+S candidate solved) against the exact rules and the symmetry reduction, in the same run:");
     println!();
-    println!("| K | systems solved | real poses | fixtures (type I / II) | time (s) | µs per system per thread |");
-    println!("|---|---|---|---|---|---|");
+    println!("| K | fixtures (type I / II) | old: systems solved | old: time (s) | new: systems solved | new: time (s) | speed-up | systems per fixture (old / new) |");
+    println!("|---|---|---|---|---|---|---|---|");
     for &k in &grids {
-        let p = FixtureParams {
-            grid: k,
-            heights: a.heights,
-            ..FixtureParams::default()
+        let p = tet_params(k);
+        let new = enumerate(&part, &p, true, Shard::WHOLE)?;
+        let old = if a.skip_old {
+            None
+        } else {
+            Some(enumerate(&part, &p, false, Shard::WHOLE)?)
         };
-        let opts = SearchOptions {
-            types: TypeSelection::Both,
-            pruning: Pruning::Full,
-            solve: true,
-        };
-        let (mut n1, mut n2) = (0u64, 0u64);
-        let s = Instant::now();
-        let c = enumerate_fixtures(
-            &part,
-            &p,
-            &opts,
-            &mut |f| {
-                if f.kind == ics_fixture::FixtureType::I {
-                    n1 += 1
-                } else {
-                    n2 += 1
-                }
-            },
-            &|_, _| {},
-        )?;
-        let secs = s.elapsed().as_secs_f64();
+        if let Some(o) = &old {
+            if o.counts.fixtures != new.counts.fixtures {
+                anyhow::bail!(
+                    "K = {k}: the old and new algorithms disagree ({} against {} fixtures)",
+                    o.counts.fixtures,
+                    new.counts.fixtures
+                );
+            }
+        }
         println!(
-            "| {k} | {} | {} | {} ({n1} / {n2}) | {:.1} | {:.2} |",
-            c.systems_solved,
-            c.real_poses,
-            c.fixtures,
-            secs,
-            secs * threads() as f64 / c.systems_solved.max(1) as f64 * 1e6
+            "| {k} | {} ({} / {}) | {} | {} | {} | {:.2} | {} | {} / {:.1} |",
+            new.counts.fixtures,
+            new.by_type.0,
+            new.by_type.1,
+            old.as_ref().map_or("-".into(), |o| o.counts.systems_solved.to_string()),
+            old.as_ref().map_or("-".into(), |o| format!("{:.2}", o.secs)),
+            new.counts.systems_solved,
+            new.secs,
+            old.as_ref().map_or("-".into(), |o| format!("{:.2}×", o.secs / new.secs)),
+            old.as_ref().map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
+            per_fixture(&new.counts)
         );
     }
+    let Some(block) = block else {
+        return Ok(());
+    };
+    if a.block_max_grid > 0 {
+        println!();
+        println!(
+            "The machined block ({}: {} faces; 25 mm pitch, 6 heights 10 mm apart, locator radius 6 mm), both types, P+S and the exact rules (targets: at most 50 systems per fixture at K = 4, K = 6 in under 5 minutes on 2 cores, first fixtures within a second):",
+            a.block,
+            block.face_count()
+        );
+        println!();
+        println!("| K | face quadruples | candidates after the rules | systems solved | fixtures | systems per fixture | first fixture (s) | time (s) | old: systems solved | old: systems per fixture | old: time (s) |");
+        println!("|---|---|---|---|---|---|---|---|---|---|---|");
+        for k in 3..=a.block_max_grid {
+            let p = block_params(k);
+            let new = enumerate(&block, &p, true, Shard::WHOLE)?;
+            let old = if k <= a.block_old_grid {
+                Some(enumerate(&block, &p, false, Shard::WHOLE)?)
+            } else {
+                None
+            };
+            if let Some(o) = &old {
+                if o.counts.fixtures != new.counts.fixtures {
+                    anyhow::bail!(
+                        "block K = {k}: the old and new algorithms disagree ({} against {} fixtures)",
+                        o.counts.fixtures,
+                        new.counts.fixtures
+                    );
+                }
+            }
+            println!(
+                "| {k} | {} | {} | {} | {} | {:.1} | {} | {:.1} | {} | {} | {} |",
+                new.counts.face_quadruples,
+                new.counts.candidates,
+                new.counts.systems_solved,
+                new.counts.fixtures,
+                per_fixture(&new.counts),
+                new.first.map_or("-".into(), |f| format!("{f:.2}")),
+                new.secs,
+                old.as_ref().map_or("-".into(), |o| o.counts.systems_solved.to_string()),
+                old.as_ref().map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
+                old.as_ref().map_or("-".into(), |o| format!("{:.1}", o.secs)),
+            );
+        }
+    }
+    if a.shard_grid > 0 {
+        shards(&block, a.shard_grid)?;
+    }
+    if a.project_grid > 0 {
+        project(&block, a.project_grid, a.project_shards, a.project_sample)?;
+    }
+    Ok(())
+}
+
+/// Run `f` on a pool of `n` threads.
+fn on_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> anyhow::Result<T> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build()?;
+    Ok(pool.install(f))
+}
+
+/// 1 against 2 local shards of the block, one thread per shard.
+fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
+    let p = block_params(k);
+    let one = on_threads(1, || enumerate(block, &p, true, Shard::WHOLE))??;
+    let t = Instant::now();
+    let (a, b) = std::thread::scope(|s| {
+        let h0 = s.spawn(|| on_threads(1, || enumerate(block, &p, true, Shard { index: 0, count: 2 })));
+        let h1 = s.spawn(|| on_threads(1, || enumerate(block, &p, true, Shard { index: 1, count: 2 })));
+        (h0.join(), h1.join())
+    });
+    let wall = t.elapsed().as_secs_f64();
+    let a = a.map_err(|_| anyhow::anyhow!("shard 0 panicked"))???;
+    let b = b.map_err(|_| anyhow::anyhow!("shard 1 panicked"))???;
+    let merged = a.counts.fixtures + b.counts.fixtures;
+    if merged != one.counts.fixtures {
+        anyhow::bail!("the two shards found {merged} fixtures, one run {}", one.counts.fixtures);
+    }
     println!();
-    println!("Thesis: 2.5 s per system (homotopy on two networked SPARCstation 10s); no complete enumeration was run.");
+    println!("Local shards of the block at K = {k} (each shard one thread; the 2 shards run at the same time):");
+    println!();
+    println!("| shards | fixtures | wall time (s) | shard times (s) | speed-up |");
+    println!("|---|---|---|---|---|");
+    println!("| 1 | {} | {:.2} | {:.2} | 1× |", one.counts.fixtures, one.secs, one.secs);
+    println!(
+        "| 2 | {} ({} + {}) | {:.2} | {:.2}, {:.2} | {:.2}× |",
+        merged,
+        a.counts.fixtures,
+        b.counts.fixtures,
+        wall,
+        a.secs,
+        b.secs,
+        one.secs / wall
+    );
+    Ok(())
+}
+
+/// Project the wall time of the block at grid `k` on `n` cores: run
+/// `sample` of the `n` shards (one thread each), measure seconds per
+/// estimated candidate, and apply it to every shard's estimate.
+fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyhow::Result<()> {
+    let p = block_params(k);
+    let opts = SearchOptions {
+        types: TypeSelection::Both,
+        pruning: Pruning::Full,
+        solve: true,
+    };
+    let t = Instant::now();
+    let base = RunOptions::for_pruning(Pruning::Full);
+    let whole = plan(block, &p, &opts, &base)?;
+    let plan_secs = t.elapsed().as_secs_f64();
+    let loads: Vec<u64> = (0..n)
+        .map(|i| {
+            let mine = ics_fixture::work::shard_units(&whole.units, Shard { index: i, count: n });
+            mine.iter().map(|&u| whole.units[u].cost).sum()
+        })
+        .collect();
+    let total: u64 = loads.iter().sum();
+    let mut rates = Vec::new();
+    let mut rows = Vec::new();
+    // Shards spread over the list (0, n/sample, ...).
+    for j in 0..sample {
+        let i = j * n / sample;
+        let shard = Shard { index: i, count: n };
+        let r = on_threads(1, || enumerate(block, &p, true, shard))??;
+        rates.push(r.secs / loads[i].max(1) as f64);
+        rows.push((i, loads[i], r.secs, r.counts.fixtures, r.counts.systems_solved));
+    }
+    let rate_max = rates.iter().cloned().fold(0.0, f64::max);
+    let rate_mean = rates.iter().sum::<f64>() / rates.len() as f64;
+    let busiest = *loads.iter().max().unwrap_or(&0);
+    println!();
+    println!(
+        "Projection of the block at K = {k} on {n} cores: {} units of work, {} estimated candidates in all (planning {:.2} s), split into {n} shards by estimated cost (busiest shard {} , lightest {}); measured shards (one thread each):",
+        whole.units.len(),
+        total,
+        plan_secs,
+        busiest,
+        loads.iter().min().unwrap_or(&0)
+    );
+    println!();
+    println!("| shard | estimated candidates | time (s) | fixtures | systems solved | µs per estimated candidate |");
+    println!("|---|---|---|---|---|---|");
+    for (i, l, s, f, sys) in &rows {
+        println!("| {i}/{n} | {l} | {s:.2} | {f} | {sys} | {:.3} |", s / (*l).max(1) as f64 * 1e6);
+    }
+    println!();
+    println!(
+        "projected wall time on {n} cores: {:.1} s (the busiest shard at the measured mean rate; {:.1} s at the slowest measured rate), plus about {:.1} s of planning per shard; one core would need about {:.0} s",
+        busiest as f64 * rate_mean,
+        busiest as f64 * rate_max,
+        plan_secs,
+        total as f64 * rate_mean
+    );
     Ok(())
 }
 

@@ -20,7 +20,7 @@ mod stdout;
 
 pub use cleanup::install_signal_handlers;
 pub use dir::OutDir;
-pub use file::JsonlSink;
+pub use file::{JsonlSink, OutFile};
 pub use stdout::{print_json, stdout_error, write_stdout};
 
 /// The name of the marker file that says "ics wrote this folder".

@@ -1,14 +1,14 @@
 //! Demo section: modular fixtures (ch. 3).
 
-use crate::cmd::fixture::{counts_json, device_json, fixture_json};
-use crate::legacy::part_json;
 use crate::report::{figure, table, Report, Section};
 use ics_fixture::verify::{probe_motions, verify_fixture};
 use ics_fixture::{
-    all_fixtures, enumerate_fixtures, FixtureParams, FixtureType, Pruning, SearchOptions,
-    TypeSelection,
+    enumerate_fixtures, execute, plan, FixtureParams, FixtureSet, FixtureType, Pruning,
+    RunOptions, SearchOptions, TypeSelection,
 };
-use serde_json::json;
+use ics_core::report::PartReport;
+use ics_fixture::report::SearchReport;
+use ics_fixture::{DeviceReport, FixtureEntry, FixtureReport, Shard};
 use std::time::Instant;
 
 pub fn section(r: &mut Report) -> anyhow::Result<()> {
@@ -31,8 +31,8 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         rows.push(vec![
             k.to_string(),
             c.candidates_none.to_string(),
-            c.candidates_shells.to_string(),
-            c.candidates_full.to_string(),
+            c.candidates_shells.map_or("-".into(), |v| v.to_string()),
+            c.candidates_full.map_or("-".into(), |v| v.to_string()),
         ]);
     }
     html.push_str(&table(&["K (type II, H = 10)", "N", "S", "P+S"], &rows));
@@ -43,7 +43,21 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         ..FixtureParams::default()
     };
     let t = Instant::now();
-    let set = all_fixtures(&part, &params, TypeSelection::Both, Pruning::Full)?;
+    let opts = SearchOptions {
+        types: TypeSelection::Both,
+        pruning: Pruning::Full,
+        solve: true,
+    };
+    let run = RunOptions::for_pruning(Pruning::Full);
+    let planned = plan(&part, &params, &opts, &run)?;
+    let mut fixtures = Vec::new();
+    let outcome = execute(&part, &params, &opts, &run, &planned, &mut |f| fixtures.push(f), &|_, _| {})?;
+    let set = FixtureSet {
+        params,
+        pruning: Pruning::Full,
+        counts: outcome.counts,
+        fixtures,
+    };
     let secs = t.elapsed().as_secs_f64();
     let c = set.counts;
     let n1 = set
@@ -113,22 +127,25 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         ));
     }
     html.push_str(&figs);
-    let best: Vec<_> = order
+    let best: Vec<FixtureEntry> = order
         .iter()
         .take(50)
-        .map(|&i| fixture_json(&set.fixtures[i], &params))
+        .map(|&i| FixtureEntry::new(&set.fixtures[i], &params))
         .collect();
     let file = format!("fixture/{name}-fixtures.json");
-    r.write_json(
+    r.write_doc(
         &file,
-        &json!({
-            "part": part_json(&name, &part),
-            "fixture": device_json(&params, TypeSelection::Both),
-            "pruning": "full",
-            "counts": counts_json(&c),
-            "listed": "best 50 by immobility margin",
-            "fixtures": best,
-        }),
+        "fixture",
+        &FixtureReport {
+            part: PartReport::polyhedron(&name, &part),
+            fixture: DeviceReport::new(&params, TypeSelection::Both),
+            pruning: Pruning::Full,
+            listed: "best 50 by immobility margin".into(),
+            fixtures: Some(best),
+            search: SearchReport::new(&outcome, true, Shard::WHOLE, planned.estimated_candidates()),
+            counts: c,
+            seconds: secs,
+        },
     )?;
     html.push_str(&format!("<p>The 50 best fixtures: <a href=\"{file}\">{file}</a> (the output of <code>ics fixture {name} --grid 3 --heights 4 --limit 50 --json</code>).</p>\n"));
     if bad > 0 || probed < sample.len() {
