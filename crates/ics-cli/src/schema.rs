@@ -9,15 +9,48 @@ use schemars::{schema_for, Schema};
 /// stem is the command with spaces as dashes (`robots plan` →
 /// `robots-plan`).
 pub fn all() -> Vec<(&'static str, Schema)> {
-    vec![
-        ("part-show", schema_for!(Document<'static, crate::cmd::part::PartShow>)),
-        ("part-list", schema_for!(Document<'static, crate::cmd::part::PartList>)),
+    let mut v = vec![
+        (
+            "part-show",
+            schema_for!(Document<'static, crate::cmd::part::PartShow>),
+        ),
+        (
+            "part-list",
+            schema_for!(Document<'static, crate::cmd::part::PartList>),
+        ),
         (
             "mobility",
             schema_for!(Document<'static, ics_core::mobility::MobilityReport>),
         ),
-        ("grasp", schema_for!(Document<'static, ics_gripper::GraspReport>)),
-    ]
+        (
+            "grasp",
+            schema_for!(Document<'static, ics_gripper::GraspReport>),
+        ),
+    ];
+    for (name, s) in v.iter_mut() {
+        pin_command(name, s);
+    }
+    v
+}
+
+/// Fix `command` and `schema_version` to this command's values and title
+/// the schema after it.
+fn pin_command(stem: &str, s: &mut Schema) {
+    let command = stem.replace('-', " ");
+    let o = s.ensure_object();
+    o.insert("title".into(), format!("ics {command} --json").into());
+    o.insert(
+        "description".into(),
+        format!("The document printed by `ics {command} --json` (docs/json.md).").into(),
+    );
+    if let Some(p) = o.get_mut("properties").and_then(|p| p.as_object_mut()) {
+        if let Some(c) = p.get_mut("command").and_then(|c| c.as_object_mut()) {
+            c.insert("const".into(), command.into());
+        }
+        if let Some(c) = p.get_mut("schema_version").and_then(|c| c.as_object_mut()) {
+            c.insert("const".into(), ics_core::output::SCHEMA_VERSION.into());
+        }
+    }
 }
 
 /// The pretty text of a schema file (with a final newline).

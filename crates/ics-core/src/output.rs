@@ -78,18 +78,11 @@ const POW10: [f64; 45] = [
     1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
-/// A result document: `{"schema_version", "command", ...the result's keys}`.
-///
-/// ```
-/// #[derive(serde::Serialize, schemars::JsonSchema)]
-/// struct R { answer: u32 }
-/// let d = ics_core::output::Document::new("demo", &R { answer: 42 });
-/// assert_eq!(ics_core::output::to_line(&d).unwrap(),
-///            r#"{"schema_version":1,"command":"demo","answer":42}"#);
-/// ```
+/// A result document: `schema_version`, `command`, then the result's own
+/// keys (docs/json.md, "Conventions").
 #[derive(Serialize, JsonSchema)]
 pub struct Document<'a, T: Serialize> {
-    /// [`SCHEMA_VERSION`].
+    /// The version of the output shapes (docs/json.md); 1 today.
     pub schema_version: u32,
     /// The subcommand that produced the document, e.g. `"grasp"` or
     /// `"robots plan"`.
@@ -101,6 +94,14 @@ pub struct Document<'a, T: Serialize> {
 
 impl<'a, T: Serialize> Document<'a, T> {
     /// Wrap a result for the command `command`.
+    ///
+    /// ```
+    /// #[derive(serde::Serialize, schemars::JsonSchema)]
+    /// struct R { answer: u32 }
+    /// let d = ics_core::output::Document::new("demo", &R { answer: 42 });
+    /// assert_eq!(ics_core::output::to_line(&d).unwrap(),
+    ///            r#"{"schema_version":1,"command":"demo","answer":42}"#);
+    /// ```
     pub fn new(command: &'a str, result: &'a T) -> Self {
         Document {
             schema_version: SCHEMA_VERSION,
@@ -178,6 +179,8 @@ impl<W: Write> JsonArrayStream<W> {
         w.write_all(b",\n  ")?;
         serde_json::to_writer(&mut w, key).map_err(io::Error::from)?;
         w.write_all(b": [")?;
+        // The head goes out at once: a reader sees the document start.
+        w.flush()?;
         Ok(JsonArrayStream { w, any: false })
     }
     /// Append one array item.

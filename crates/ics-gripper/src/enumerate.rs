@@ -117,8 +117,8 @@ pub fn face_quadruples(part: &ConvexPolyhedron, params: &GripperParams) -> (Vec<
 }
 
 /// [`enumerate_grasps`] as a stream: every grasp is passed to `emit`, in
-/// the same order, as soon as its batch of quadruples is done, so memory
-/// stays bounded by one batch whatever the grid (thesis §4.3.2). `progress`
+/// the same order, as soon as its chunk of pin-2 positions is done, so
+/// memory stays bounded whatever the grid (thesis §4.3.2). `progress`
 /// receives the number of face quadruples done.
 ///
 /// ```
@@ -160,92 +160,133 @@ pub fn for_each_grasp_cancellable(
         ..Default::default()
     };
     let done = AtomicUsize::new(0);
-    let batch = 4 * rayon::current_num_threads().max(1);
-    for chunk in quads.chunks(batch) {
+    // Pin 2 positions are processed in chunks, in parallel, and emitted in
+    // order: memory stays bounded by one chunk whatever the grid.
+    let chunk = 16 * rayon::current_num_threads().max(1);
+    for q in &quads {
         if cancel.load(Ordering::Relaxed) {
             break;
         }
-        let results: Vec<(Vec<Grasp>, GraspCounts)> = chunk
-            .par_iter()
-            .map(|q| {
-                if cancel.load(Ordering::Relaxed) {
-                    return (Vec::new(), GraspCounts::default());
-                }
-                let r = grasps_of_quadruple(part, q, params, pruning);
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                r
-            })
-            .collect();
-        for (g, c) in results {
-            counts += c;
-            g.into_iter().for_each(&mut *emit);
+        let Some(work) = QuadWork::new(part, q, params, pruning) else {
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            continue;
+        };
+        let mut pin2s = work.pin2_candidates();
+        pin2s.sort_unstable();
+        for c in pin2s.chunks(chunk) {
+            if cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            let results: Vec<(Vec<Grasp>, GraspCounts)> = c
+                .par_iter()
+                .map(|&p2| {
+                    let mut out = Vec::new();
+                    let mut cnt = GraspCounts::default();
+                    work.grasps_for_pin2(p2, &mut out, &mut cnt);
+                    // Grasp order: pin 2's cell, its height, then pin 3.
+                    out.sort_by_key(|g| g.pins);
+                    cnt.grasps = out.len() as u64;
+                    (out, cnt)
+                })
+                .collect();
+            for (g, cnt) in results {
+                counts += cnt;
+                g.into_iter().for_each(&mut *emit);
+            }
         }
+        progress(done.fetch_add(1, Ordering::Relaxed) + 1);
     }
     Ok(counts)
 }
 
-/// Candidate pin positions and the final checks for one quadruple.
-pub(crate) fn grasps_of_quadruple(
-    part: &ConvexPolyhedron,
-    q: &Quadruple,
-    params: &GripperParams,
-    pruning: Pruning,
-) -> (Vec<Grasp>, GraspCounts) {
-    let scale = part.diameter().max(params.pitch);
-    let tau = params.tol.length_at(scale);
-    let widen = 1e-6 * scale;
-    let mut counts = GraspCounts::default();
-    let ranges: Option<[DistanceRange; 3]> = match pruning {
-        Pruning::None => None,
-        Pruning::Shells => {
-            let p = |i: usize| &q.pins[i].polygon;
-            Some([
-                polygon_polygon_distance_range2(p(0), p(1)).widened(widen),
-                polygon_polygon_distance_range2(p(0), p(2)).widened(widen),
-                polygon_polygon_distance_range2(p(1), p(2)).widened(widen),
-            ])
-        }
-        Pruning::Full => match equilibrium_subfaces(q, 1e-7 * scale) {
-            None => return (Vec::new(), counts),
-            Some(s) => Some([
-                polygon_polygon_distance_range2(&s[0], &s[1]).widened(widen),
-                polygon_polygon_distance_range2(&s[0], &s[2]).widened(widen),
-                polygon_polygon_distance_range2(&s[1], &s[2]).widened(widen),
-            ]),
-        },
-    };
-    let r = params.grid as i64 - 1;
-    let bounds = IndexBox::<2>::symmetric(r);
-    let lat = Lattice2 {
-        spacing: [params.pitch, params.pitch],
-        origin: [0.0, 0.0],
-    };
-    let mut out = Vec::new();
-    let mut pin2s: Vec<[i64; 2]> = Vec::new();
-    match &ranges {
-        None => {
-            for j in -r..=r {
-                for i in -r..=r {
-                    pin2s.push([i, j]);
+/// One face quadruple ready for the pin scans: the distance ranges of its
+/// (sub-)faces, the lattice, and the tolerances.
+struct QuadWork<'a> {
+    q: &'a Quadruple,
+    params: &'a GripperParams,
+    ranges: Option<[DistanceRange; 3]>,
+    tau: Real,
+    r: i64,
+    bounds: IndexBox<2>,
+    lat: Lattice2,
+}
+
+impl<'a> QuadWork<'a> {
+    /// `None` when the equilibrium LP (P+S pruning) rejects the quadruple.
+    fn new(
+        part: &ConvexPolyhedron,
+        q: &'a Quadruple,
+        params: &'a GripperParams,
+        pruning: Pruning,
+    ) -> Option<Self> {
+        let scale = part.diameter().max(params.pitch);
+        let tau = params.tol.length_at(scale);
+        let widen = 1e-6 * scale;
+        let ranges: Option<[DistanceRange; 3]> = match pruning {
+            Pruning::None => None,
+            Pruning::Shells => {
+                let p = |i: usize| &q.pins[i].polygon;
+                Some([
+                    polygon_polygon_distance_range2(p(0), p(1)).widened(widen),
+                    polygon_polygon_distance_range2(p(0), p(2)).widened(widen),
+                    polygon_polygon_distance_range2(p(1), p(2)).widened(widen),
+                ])
+            }
+            Pruning::Full => {
+                let s = equilibrium_subfaces(q, 1e-7 * scale)?;
+                Some([
+                    polygon_polygon_distance_range2(&s[0], &s[1]).widened(widen),
+                    polygon_polygon_distance_range2(&s[0], &s[2]).widened(widen),
+                    polygon_polygon_distance_range2(&s[1], &s[2]).widened(widen),
+                ])
+            }
+        };
+        let r = params.grid as i64 - 1;
+        Some(QuadWork {
+            q,
+            params,
+            ranges,
+            tau,
+            r,
+            bounds: IndexBox::<2>::symmetric(r),
+            lat: Lattice2 {
+                spacing: [params.pitch, params.pitch],
+                origin: [0.0, 0.0],
+            },
+        })
+    }
+
+    /// Pin 2 positions relative to pin 1 (step 2 of §4.3.2).
+    fn pin2_candidates(&self) -> Vec<[i64; 2]> {
+        let r = self.r;
+        let mut pin2s: Vec<[i64; 2]> = Vec::new();
+        match &self.ranges {
+            None => {
+                for j in -r..=r {
+                    for i in -r..=r {
+                        pin2s.push([i, j]);
+                    }
                 }
             }
+            Some(d) => {
+                scan_shells2(
+                    &[CircularShell::new(Point2::origin(), d[0].min, d[0].max)],
+                    &self.lat,
+                    &self.bounds,
+                    |p| pin2s.push(p),
+                );
+            }
         }
-        Some(d) => {
-            scan_shells2(
-                &[CircularShell::new(Point2::origin(), d[0].min, d[0].max)],
-                &lat,
-                &bounds,
-                |p| pin2s.push(p),
-            );
-        }
+        pin2s.retain(|p| *p != [0, 0]);
+        pin2s
     }
-    let mut pin3s: Vec<[i64; 2]> = Vec::new();
-    for p2 in pin2s {
-        if p2 == [0, 0] {
-            continue;
-        }
-        pin3s.clear();
-        match &ranges {
+
+    /// Every grasp with pin 2 at `p2`: pin 3 positions (step 3), then the
+    /// heights (steps 4–6).
+    fn grasps_for_pin2(&self, p2: [i64; 2], out: &mut Vec<Grasp>, counts: &mut GraspCounts) {
+        let r = self.r;
+        let mut pin3s: Vec<[i64; 2]> = Vec::new();
+        match &self.ranges {
             None => {
                 for j in -r..=r {
                     for i in -r..=r {
@@ -254,14 +295,14 @@ pub(crate) fn grasps_of_quadruple(
                 }
             }
             Some(d) => {
-                let c2 = lat.point(p2);
+                let c2 = self.lat.point(p2);
                 scan_shells2(
                     &[
                         CircularShell::new(Point2::origin(), d[1].min, d[1].max),
                         CircularShell::new(c2, d[2].min, d[2].max),
                     ],
-                    &lat,
-                    &bounds,
+                    &self.lat,
+                    &self.bounds,
                     |p| pin3s.push(p),
                 );
             }
@@ -278,12 +319,9 @@ pub(crate) fn grasps_of_quadruple(
                 continue;
             }
             counts.candidates += 1;
-            heights_for_positions(q, params, tau, [[0, 0], p2, p3], &mut out, &mut counts);
+            heights_for_positions(self.q, self.params, self.tau, [[0, 0], p2, p3], out, counts);
         }
     }
-    out.sort_by_key(|g| g.pins);
-    counts.grasps = out.len() as u64;
-    (out, counts)
 }
 
 fn rot2(t: Real) -> Matrix2 {

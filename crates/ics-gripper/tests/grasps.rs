@@ -283,3 +283,30 @@ fn random_polyhedra_have_grasps() {
         "{with} polyhedra with grasps, {total} grasps"
     );
 }
+
+/// The streamed order is the documented one: by quadruple, then by the pin
+/// triple `[[0, 0, 0], pin 2, pin 3]` (column, row, height) within it.
+#[test]
+fn streamed_grasps_come_in_the_documented_order() {
+    for (name, part) in [
+        ("tetrahedron", ics_core::shapes::builtin_tetrahedron()),
+        ("decahedron", ics_core::shapes::builtin_decahedron()),
+    ] {
+        let p = ics_gripper::GripperParams::default();
+        let set =
+            ics_gripper::enumerate_grasps(&part, &p, ics_gripper::Pruning::Full, &|_| {}).unwrap();
+        assert!(!set.grasps.is_empty());
+        for w in set.grasps.windows(2) {
+            let ka = (w[0].bottom_face, w[0].pin_faces);
+            let kb = (w[1].bottom_face, w[1].pin_faces);
+            if ka == kb {
+                assert!(
+                    w[0].pins < w[1].pins,
+                    "{name}: {:?} then {:?}",
+                    w[0].pins,
+                    w[1].pins
+                );
+            }
+        }
+    }
+}

@@ -164,6 +164,9 @@ pub fn load_polygon(spec: &str) -> Result<(String, ConvexPolygon), IoError> {
 /// Read a part file; the format comes from the extension.
 pub fn load_part_file(path: &Path) -> Result<Part, IoError> {
     let shown = path.display().to_string();
+    if path.is_dir() {
+        return Err(IoError::Directory { path: shown });
+    }
     let ext = path
         .extension()
         .and_then(|e| e.to_str())

@@ -26,10 +26,18 @@ pub(crate) fn remove_all() {
         Err(_) => return,
     };
     for p in paths {
-        if p.is_dir() {
-            let _ = std::fs::remove_dir_all(&p);
-        } else {
-            let _ = std::fs::remove_file(&p);
+        // The main thread may still be writing into a folder while it is
+        // removed: retry until it is gone.
+        for _ in 0..20 {
+            if p.is_dir() {
+                let _ = std::fs::remove_dir_all(&p);
+            } else {
+                let _ = std::fs::remove_file(&p);
+            }
+            if std::fs::symlink_metadata(&p).is_err() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(10));
         }
     }
 }

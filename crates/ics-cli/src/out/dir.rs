@@ -103,9 +103,18 @@ impl OutDir {
     /// Write `rel` (a path relative to the folder; subfolders are created).
     pub fn write(&self, rel: &str, contents: impl AsRef<[u8]>) -> anyhow::Result<()> {
         let p = self.staging.join(rel);
-        if let Some(d) = p.parent() {
-            std::fs::create_dir_all(d)
-                .with_context(|| format!("cannot write {}/{rel}", self.target.display()))?;
+        // Subfolders are made one by one below the staging folder, never the
+        // staging folder itself: once a signal handler has removed it,
+        // nothing here can bring it back.
+        let mut d = self.staging.clone();
+        if let Some(parent) = Path::new(rel).parent() {
+            for c in parent.components() {
+                d.push(c);
+                if !d.is_dir() {
+                    std::fs::create_dir(&d)
+                        .with_context(|| format!("cannot write {}/{rel}", self.target.display()))?;
+                }
+            }
         }
         std::fs::write(&p, contents)
             .with_context(|| format!("cannot write {}/{rel}", self.target.display()))
