@@ -8,6 +8,7 @@ mod error;
 mod json;
 mod progress;
 mod report;
+mod shared;
 
 use clap::{Parser, Subcommand};
 use error::InputError;
@@ -37,6 +38,8 @@ enum Command {
     /// Three disc robots: grasp, cage and manipulate a polygon (thesis ch. 5)
     #[command(subcommand)]
     Robots(cmd::robots::RobotsCommand),
+    /// Jamming of push grasps under Coulomb friction, and jam-free grasping with four robots (thesis ch. 7)
+    Jamming(cmd::jamming::JammingArgs),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -52,6 +55,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Grasp(a) => cmd::grasp::run(a),
         Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Robots(c) => cmd::robots::run(c),
+        Command::Jamming(a) => cmd::jamming::run(a),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
     }

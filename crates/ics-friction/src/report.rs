@@ -1,1 +1,175 @@
-//! wip
+//! The documented results of `ics jamming` and `ics jamming four-robots`
+//! (docs/json.md): typed, serialized by the workspace's rounding writer.
+
+use crate::four::{FourRobotCheck, FourRobotPlan, FourRobotSearch};
+use crate::range::JammingRange;
+use crate::setting::JammingSetting;
+use crate::sweep::{SweepParameter, SweepRow};
+use ics_core::geometry::ConvexPolygon;
+use ics_core::math::Real;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The `part` object of every result: a polygon's name, vertices, edges
+/// (`faces`, `[k, k+1]`) and inward edge normals.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct PolygonPart {
+    /// Name (built-in name or file stem).
+    pub name: String,
+    /// Always `"polygon"`.
+    pub kind: String,
+    /// Vertices, counter-clockwise.
+    pub vertices: Vec<[Real; 2]>,
+    /// Edge k joins vertices k and k+1.
+    pub faces: Vec<[usize; 2]>,
+    /// Inward unit normals of the edges.
+    pub normals: Vec<[Real; 2]>,
+}
+
+impl PolygonPart {
+    /// The part object of `polygon`.
+    pub fn new(name: &str, polygon: &ConvexPolygon) -> Self {
+        let n = polygon.len();
+        PolygonPart {
+            name: name.to_string(),
+            kind: "polygon".into(),
+            vertices: polygon.vertices().iter().map(|v| [v.x, v.y]).collect(),
+            faces: (0..n).map(|k| [k, (k + 1) % n]).collect(),
+            normals: (0..n)
+                .map(|k| {
+                    let m = polygon.edge_normal(k);
+                    [m.x, m.y]
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The device parameters: the friction model (thesis §7.3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct FrictionParams {
+    /// Half friction-cone angle α_f at the robot contacts (radians).
+    pub friction_angle: Real,
+    /// Robot radius.
+    pub robot_radius: Real,
+    /// `F/W` (null: no support friction, W = 0).
+    pub force_ratio: Option<Real>,
+    /// Centre of pressure (polygon frame; null without support friction).
+    pub pressure_centre: Option<[Real; 2]>,
+    /// Sides of the n-gon replacing the support's friction disc.
+    pub polygon_sides: Option<usize>,
+    /// Bisection tolerance (radians).
+    pub tolerance: Real,
+}
+
+impl FrictionParams {
+    /// The parameters of a setting.
+    pub fn of(s: &JammingSetting) -> Self {
+        FrictionParams {
+            friction_angle: s.friction_angle,
+            robot_radius: s.robot_radius,
+            force_ratio: s.support.map(|x| x.force_ratio),
+            pressure_centre: s
+                .support
+                .map(|x| [x.pressure_centre.x, x.pressure_centre.y]),
+            polygon_sides: s.support.map(|x| x.polygon_sides),
+            tolerance: s.tolerance,
+        }
+    }
+}
+
+/// Counts of a jamming result.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct JammingCounts {
+    /// LP feasibility problems solved for the range.
+    pub lp_solves: usize,
+    /// Rows of the sweep (0 without `--sweep`).
+    pub sweep_rows: usize,
+}
+
+/// The result of `ics jamming` (docs/json.md): the echoed setting, the
+/// range and, with `--sweep`, its rows.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct JammingReport {
+    /// The polygon.
+    pub part: PolygonPart,
+    /// The friction model.
+    pub friction: FrictionParams,
+    /// The three edges; the first is pushed.
+    pub edges: [usize; 3],
+    /// The immobilizing robot centres (polygon frame).
+    pub robots: [[Real; 2]; 3],
+    /// Push direction of robot 0 (radians, absolute in the polygon frame).
+    pub direction: Real,
+    /// Counts.
+    pub counts: JammingCounts,
+    /// Wall time (seconds).
+    pub seconds: Real,
+    /// The range.
+    #[serde(flatten)]
+    pub range: JammingRange,
+    /// The swept parameter, with `--sweep`.
+    pub sweep_parameter: Option<SweepParameter>,
+    /// The sweep's rows (empty without `--sweep`).
+    pub sweep: Vec<SweepRow>,
+}
+
+impl JammingReport {
+    /// The report of `setting` with its range.
+    pub fn new(name: &str, setting: &JammingSetting, range: JammingRange) -> Self {
+        JammingReport {
+            part: PolygonPart::new(name, &setting.polygon),
+            friction: FrictionParams::of(setting),
+            edges: setting.edges,
+            robots: setting.robots.map(|p| [p.x, p.y]),
+            direction: setting.direction,
+            counts: JammingCounts {
+                lp_solves: range.bracket.map_or(0, |b| b.lp_solves),
+                sweep_rows: 0,
+            },
+            seconds: 0.0,
+            range,
+            sweep_parameter: None,
+            sweep: Vec::new(),
+        }
+    }
+}
+
+/// Counts of a four-robot result.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct FourRobotCounts {
+    /// Placements checked.
+    pub placements: usize,
+    /// Jam-free among them.
+    pub jam_free: usize,
+}
+
+/// The result of `ics jamming four-robots` (docs/json.md).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct FourRobotReport {
+    /// The polygon.
+    pub part: PolygonPart,
+    /// The friction model (support friction is not used here).
+    pub friction: FrictionParams,
+    /// The three edges of the ch. 5 grasp; the pushers share the first.
+    pub edges: [usize; 3],
+    /// The ch. 5 immobilizing robot centres (polygon frame); robots 1 and
+    /// 2 are the fixed robots.
+    pub robots: [[Real; 2]; 3],
+    /// Push direction (radians, absolute).
+    pub direction: Real,
+    /// The fraction of the grasped edge at the foot of the concurrency
+    /// point (pushers go on either side).
+    pub foot_fraction: Real,
+    /// Counts.
+    pub counts: FourRobotCounts,
+    /// Wall time (seconds).
+    pub seconds: Real,
+    /// The check of the placement given with `--pushers`.
+    pub check: Option<FourRobotCheck>,
+    /// The search over placements.
+    pub search: FourRobotSearch,
+    /// The plan with the chosen placement (`--pushers` when jam-free,
+    /// else the search's best), `null` when none is jam-free.
+    pub plan: Option<FourRobotPlan>,
+}

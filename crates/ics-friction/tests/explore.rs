@@ -293,3 +293,31 @@ fn intervals_vs_w0() {
     }
     println!("n {n} bad {bad}");
 }
+
+#[test]
+fn four_explore() {
+    use ics_friction::four::*;
+    for af in [5.0f64, 8.0, 12.0, 20.0] {
+        let base = unit_triangle(0.0, af.to_radians());
+        println!("foot {}", foot_fraction(&base));
+        for p in [[0.1, 0.9], [0.3, 0.7], [0.45, 0.55], [0.05, 0.95]] {
+            let t = std::time::Instant::now();
+            let c = check(&FourRobotSetting::new(base.clone(), p)).unwrap();
+            println!("af {af} p {:?} cage {:?} start {:.4} range {:?} jams {:?} free {} amax {:.3}° {:?}", p, c.cage.map(|c| c.opening), c.start_opening, c.orientation_range, c.jams, c.jam_free, c.max_friction_angle.to_degrees(), t.elapsed());
+        }
+        let t = std::time::Instant::now();
+        let s = search(&base, 8, 1.0).unwrap();
+        println!(
+            "search: free {} best {:?} amax {:.3}° {:?}",
+            s.jam_free.len(),
+            s.best.map(|b| s.placements[b].pushers),
+            s.max_friction_angle.to_degrees(),
+            t.elapsed()
+        );
+    }
+    let p = JammingProblem::new(&unit_triangle(0.0, 0.2)).unwrap();
+    println!(
+        "3-robot cage delta* {:?}",
+        p.cage.as_ref().map(|a| (a.delta_star, a.theta_range))
+    );
+}

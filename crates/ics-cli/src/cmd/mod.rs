@@ -5,6 +5,7 @@ pub mod bench_fixture;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
+pub mod jamming;
 pub mod manipulate;
 pub mod mobility;
 pub mod part;
