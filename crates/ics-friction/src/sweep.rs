@@ -3,7 +3,7 @@
 
 use crate::error::{FrictionError, Parameter};
 use crate::problem::JammingProblem;
-use crate::range::Method;
+use crate::range::{Method, Saturation};
 use crate::setting::JammingSetting;
 use ics_core::math::Real;
 use schemars::JsonSchema;
@@ -70,6 +70,8 @@ pub struct SweepRow {
     pub theta_ccw: Real,
     /// How the row was computed.
     pub method: Method,
+    /// Sides that reach the maximum ICS orientation range.
+    pub saturated: Saturation,
 }
 
 /// `steps` values evenly spaced from `from` to `to` (both included).
@@ -128,6 +130,7 @@ pub fn sweep(
             theta_cw: r.theta_cw,
             theta_ccw: r.theta_ccw,
             method: r.method,
+            saturated: r.saturated,
         });
     }
     Ok(out)
