@@ -96,7 +96,11 @@ impl JammingProblem {
     /// The W = 0 range by the quartic of §7.3.2.
     pub fn quartic_bounds(&self) -> EdgeBounds {
         let a = self.setting.friction_angle;
-        self.select(a, self.quartic(a).solve(), self.quartic(-a).solve())
+        let roots = |phi: Real| {
+            let (r, n) = crate::trig::form_roots(&self.quartic(phi));
+            r[..n].to_vec()
+        };
+        self.select(a, roots(a), roots(-a))
     }
 
     /// The component of θ = 0 given the roots of `Q_{+α}` (`plus`, the

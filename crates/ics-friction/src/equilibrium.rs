@@ -65,7 +65,67 @@ pub fn equilibrium_exists(
     support: Option<&SupportPolygon>,
     scale: Real,
 ) -> bool {
+    let Some(s) = support.filter(|s| s.sides > 8) else {
+        return equilibrium_program(contacts, pushers, alpha_f, force, support, scale)
+            .is_feasible();
+    };
+    // Cutting planes: a subset of the n-gon's sides is a relaxation, so
+    // its infeasibility is final; a solution of it that satisfies every
+    // side is a solution. Start from 8 sides, add the most violated.
+    let mut active: Vec<usize> = (0..8).map(|k| k * s.sides / 8).collect();
+    let edges: Vec<[Vector2; 2]> = contacts
+        .iter()
+        .map(|c| [rotate2(&c.normal, alpha_f), rotate2(&c.normal, -alpha_f)])
+        .collect();
+    let tol = 1e-9 * s.w.max(1e-300);
+    for _ in 0..s.sides {
+        let mut lp = equilibrium_program(contacts, pushers, alpha_f, force, Some(s), scale);
+        // Keep the moment and normal-force rows, then the active sides.
+        lp.rows.truncate(2);
+        for &k in &active {
+            let u = side_normal(k, s.sides);
+            lp.add(component(&edges, &u), Cmp::Ge, -s.apothem * s.w);
+        }
+        let out = lp.solve();
+        let Some(x) = out.point() else {
+            return false;
+        };
+        let mut f = Vector2::zeros();
+        for (i, e) in edges.iter().enumerate() {
+            f += e[0] * x[2 * i] + e[1] * x[2 * i + 1];
+        }
+        // The support force is −f; its worst n-gon side.
+        let (k, v) = (0..s.sides)
+            .map(|k| (k, (-f).dot(&side_normal(k, s.sides))))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("at least three sides");
+        if v <= s.apothem * s.w + tol {
+            return true;
+        }
+        if active.contains(&k) {
+            // Numerical trouble: fall back to the full program.
+            return equilibrium_program(contacts, pushers, alpha_f, force, support, scale)
+                .is_feasible();
+        }
+        active.push(k);
+    }
     equilibrium_program(contacts, pushers, alpha_f, force, support, scale).is_feasible()
+}
+
+fn side_normal(k: usize, n: usize) -> Vector2 {
+    let a = 2.0 * PI * k as Real / n as Real;
+    Vector2::new(a.cos(), a.sin())
+}
+
+fn component(edges: &[[Vector2; 2]], axis: &Vector2) -> Vec<(usize, Real)> {
+    (0..edges.len())
+        .flat_map(|i| {
+            [
+                (2 * i, edges[i][0].dot(axis)),
+                (2 * i + 1, edges[i][1].dot(axis)),
+            ]
+        })
+        .collect()
 }
 
 /// The linear program of [`equilibrium_exists`] (variables `a_0, b_0, a_1,
@@ -122,9 +182,7 @@ pub fn equilibrium_program(
         Some(s) => {
             // f_f = −Σ f_i must satisfy f_f · u_k ≤ apothem W.
             for k in 0..s.sides {
-                let a = 2.0 * PI * k as Real / s.sides as Real;
-                let u = Vector2::new(a.cos(), a.sin());
-                lp.add(comp(&u), Cmp::Ge, -s.apothem * s.w);
+                lp.add(comp(&side_normal(k, s.sides)), Cmp::Ge, -s.apothem * s.w);
             }
         }
     }

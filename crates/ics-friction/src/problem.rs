@@ -221,7 +221,8 @@ impl PushLine {
                     -alpha_f
                 }
             });
-            for t in self.vertex_quartic(phi).solve() {
+            let (roots, n) = crate::trig::form_roots(&self.vertex_quartic(phi));
+            for &t in &roots[..n] {
                 if t > lo && t < hi && self.g.eval(t) > 0.0 {
                     out.push(t);
                 }

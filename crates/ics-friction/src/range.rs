@@ -224,9 +224,11 @@ impl JammingProblem {
         let b = w0.bounds;
         let (cw, scw) = side(b[0], outer[0], 1.0);
         let (ccw, sccw) = side(b[1], outer[1], 1.0);
+        // The inscribed n-gon's range lies between the W = 0 range and the
+        // enclosing n-gon's.
         let shrink = (PI / support.polygon_sides as Real).cos();
-        let (icw, _) = side(b[0], outer[0], shrink);
-        let (iccw, _) = side(b[1], outer[1], shrink);
+        let (icw, _) = side(b[0], cw - tol * cw.signum(), shrink);
+        let (iccw, _) = side(b[1], ccw - tol * ccw.signum(), shrink);
         let error_bound = (cw - icw).abs().max((ccw - iccw).abs()) + tol;
         Ok(JammingRange {
             theta_cw: cw,

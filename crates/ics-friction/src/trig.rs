@@ -2,7 +2,8 @@
 //! in `(cos θ, sin θ)` of thesis §5.2 and §7.3).
 
 use ics_core::math::{cross2, Real, Vector2};
-use ics_core::roots::TrigQuadratic;
+use ics_core::roots::{real_roots_small, TrigQuadratic};
+use std::f64::consts::PI;
 
 /// `k + c cos θ + s sin θ`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -82,6 +83,62 @@ pub fn sub(p: TrigQuadratic, q: TrigQuadratic) -> TrigQuadratic {
         kcs: p.kcs - q.kcs,
         kss: p.kss - q.kss,
     }
+}
+
+/// The real roots in `(−π, π]` of a quadratic form, like
+/// [`TrigQuadratic::solve`] but without allocating: the half-angle quartic
+/// by [`real_roots_small`], θ = π checked directly, Newton-polished, sorted.
+/// Returns the roots in a fixed array and their number.
+pub fn form_roots(q: &TrigQuadratic) -> ([Real; 5], usize) {
+    let mut c = q.half_angle_quartic();
+    let scale = c.iter().fold(0.0, |m: Real, v| m.max(v.abs()));
+    let mut out = [0.0; 5];
+    if scale == 0.0 {
+        return (out, 0);
+    }
+    for v in c.iter_mut() {
+        if v.abs() < 1e-13 * scale {
+            *v = 0.0;
+        }
+    }
+    let mut n = 0;
+    for &t in real_roots_small(&c, 1e-12).as_slice() {
+        out[n] = 2.0 * t.atan();
+        n += 1;
+    }
+    if q.eval(PI).abs() <= 1e-12 * scale {
+        out[n] = PI;
+        n += 1;
+    }
+    for th in out.iter_mut().take(n) {
+        for _ in 0..3 {
+            let d = q.derivative(*th);
+            if d == 0.0 {
+                break;
+            }
+            let x = *th - q.eval(*th) / d;
+            if q.eval(x).abs() < q.eval(*th).abs() {
+                *th = x;
+            } else {
+                break;
+            }
+        }
+        *th = ics_core::math::wrap_angle(*th);
+    }
+    out[..n].sort_by(|a, b| a.total_cmp(b));
+    // Deduplicate.
+    let mut m = 0;
+    for k in 0..n {
+        if m == 0 || (out[k] - out[m - 1]).abs() > 1e-10 {
+            out[m] = out[k];
+            m += 1;
+        }
+    }
+    if m > 1 && (out[0] + PI).abs() < 1e-10 && (out[m - 1] - PI).abs() < 1e-10 {
+        out.copy_within(1..m, 0);
+        m -= 1;
+    }
+    (out, m)
 }
 
 #[cfg(test)]

@@ -420,3 +420,50 @@ fn report_matches_its_schema() {
     assert!(v["bracket"]["inscribed"].is_array());
     assert_eq!(v["sweep_parameter"], "radius");
 }
+
+/// The cutting-plane LP (a subset of the n-gon's sides, growing) decides
+/// exactly like the full program, and like microlp on the full program.
+#[test]
+fn cutting_planes_match_the_full_program() {
+    use ics_friction::equilibrium::{equilibrium_exists, equilibrium_program, SupportPolygon};
+    let mut rng = SplitMix64::new(8);
+    let (mut yes, mut no) = (0, 0);
+    let mut n = 0;
+    while n < 400 {
+        let Some(s) = random_setting(&mut rng, 0.1, 0.3, 0.3) else {
+            continue;
+        };
+        let Ok(p) = JammingProblem::new(&s) else {
+            continue;
+        };
+        let lim = limits(&p);
+        let th = rng.uniform(lim[0], lim[1]);
+        let Some(c) = p.configuration(th) else {
+            continue;
+        };
+        n += 1;
+        let sides = [12usize, 32, 64][(rng.next_u64() % 3) as usize];
+        let sp = SupportPolygon {
+            centre: c.world(&s.polygon.centroid()),
+            w: 1.0,
+            sides,
+            apothem: 1.0,
+        };
+        let f = rng.uniform(0.2, 10.0);
+        let d = s.polygon.diameter();
+        let fast = equilibrium_exists(&c.frictional(), &[0], s.friction_angle, f, Some(&sp), d);
+        let full = equilibrium_program(&c.frictional(), &[0], s.friction_angle, f, Some(&sp), d);
+        assert_eq!(fast, full.is_feasible(), "θ {th}");
+        let micro = full
+            .solve_with(ics_core::lp::LpBackend::MicroLp)
+            .point()
+            .is_some();
+        assert_eq!(fast, micro, "θ {th} (microlp)");
+        if fast {
+            yes += 1
+        } else {
+            no += 1
+        }
+    }
+    assert!(yes > 50 && no > 50, "{yes} feasible, {no} infeasible");
+}
