@@ -5,45 +5,10 @@ use crate::four::{FourRobotCheck, FourRobotPlan, FourRobotSearch};
 use crate::range::JammingRange;
 use crate::setting::JammingSetting;
 use crate::sweep::{SweepParameter, SweepRow};
-use ics_core::geometry::ConvexPolygon;
 use ics_core::math::Real;
+use ics_core::report::PartReport;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-
-/// The `part` object of every result: a polygon's name, vertices, edges
-/// (`faces`, `[k, k+1]`) and inward edge normals.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-pub struct PolygonPart {
-    /// Name (built-in name or file stem).
-    pub name: String,
-    /// Always `"polygon"`.
-    pub kind: String,
-    /// Vertices, counter-clockwise.
-    pub vertices: Vec<[Real; 2]>,
-    /// Edge k joins vertices k and k+1.
-    pub faces: Vec<[usize; 2]>,
-    /// Inward unit normals of the edges.
-    pub normals: Vec<[Real; 2]>,
-}
-
-impl PolygonPart {
-    /// The part object of `polygon`.
-    pub fn new(name: &str, polygon: &ConvexPolygon) -> Self {
-        let n = polygon.len();
-        PolygonPart {
-            name: name.to_string(),
-            kind: "polygon".into(),
-            vertices: polygon.vertices().iter().map(|v| [v.x, v.y]).collect(),
-            faces: (0..n).map(|k| [k, (k + 1) % n]).collect(),
-            normals: (0..n)
-                .map(|k| {
-                    let m = polygon.edge_normal(k);
-                    [m.x, m.y]
-                })
-                .collect(),
-        }
-    }
-}
 
 /// The device parameters: the friction model (thesis §7.3).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -92,7 +57,7 @@ pub struct JammingCounts {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct JammingReport {
     /// The polygon.
-    pub part: PolygonPart,
+    pub part: PartReport,
     /// The friction model.
     pub friction: FrictionParams,
     /// The three edges; the first is pushed.
@@ -101,10 +66,6 @@ pub struct JammingReport {
     pub robots: [[Real; 2]; 3],
     /// Push direction of robot 0 (radians, absolute in the polygon frame).
     pub direction: Real,
-    /// Counts.
-    pub counts: JammingCounts,
-    /// Wall time (seconds).
-    pub seconds: Real,
     /// The range.
     #[serde(flatten)]
     pub range: JammingRange,
@@ -112,13 +73,17 @@ pub struct JammingReport {
     pub sweep_parameter: Option<SweepParameter>,
     /// The sweep's rows (empty without `--sweep`).
     pub sweep: Vec<SweepRow>,
+    /// Counts.
+    pub counts: JammingCounts,
+    /// Wall time (seconds).
+    pub seconds: Real,
 }
 
 impl JammingReport {
     /// The report of `setting` with its range.
     pub fn new(name: &str, setting: &JammingSetting, range: JammingRange) -> Self {
         JammingReport {
-            part: PolygonPart::new(name, &setting.polygon),
+            part: PartReport::polygon(name, &setting.polygon),
             friction: FrictionParams::of(setting),
             edges: setting.edges,
             robots: setting.robots.map(|p| [p.x, p.y]),
@@ -148,7 +113,7 @@ pub struct FourRobotCounts {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct FourRobotReport {
     /// The polygon.
-    pub part: PolygonPart,
+    pub part: PartReport,
     /// The friction model (support friction is not used here).
     pub friction: FrictionParams,
     /// The three edges of the ch. 5 grasp; the pushers share the first.
@@ -161,10 +126,6 @@ pub struct FourRobotReport {
     /// The fraction of the grasped edge at the foot of the concurrency
     /// point (pushers go on either side).
     pub foot_fraction: Real,
-    /// Counts.
-    pub counts: FourRobotCounts,
-    /// Wall time (seconds).
-    pub seconds: Real,
     /// The check of the placement given with `--pushers`.
     pub check: Option<FourRobotCheck>,
     /// The search over placements.
@@ -172,4 +133,8 @@ pub struct FourRobotReport {
     /// The plan with the chosen placement (`--pushers` when jam-free,
     /// else the search's best), `null` when none is jam-free.
     pub plan: Option<FourRobotPlan>,
+    /// Counts.
+    pub counts: FourRobotCounts,
+    /// Wall time (seconds).
+    pub seconds: Real,
 }

@@ -2,8 +2,8 @@
 //! on the two-plate modular device (thesis ch. 3).
 
 use crate::bad_input;
-use crate::cmd::grasp::{part_json, PruningArg};
-use crate::json::{m3, num, p3, v3};
+use crate::json::{num, p3};
+use crate::legacy::{part_json, PruningArg};
 use crate::progress::Progress;
 use clap::{Args, ValueEnum};
 use ics_fixture::enumerate::{physical_heights, plate_levels};
@@ -91,7 +91,7 @@ pub struct FixtureArgs {
     #[arg(long = "type", value_enum, default_value = "both")]
     pub kind: TypeArg,
     /// Candidate pruning: none (N), shells (S) or full (P+S); all give the same fixtures
-    #[arg(long, value_enum, default_value = "full")]
+    #[arg(long, default_value_t = PruningArg::default())]
     pub pruning: PruningArg,
     /// Print only the counts (no fixture list; nothing is kept in memory)
     #[arg(long)]
@@ -123,7 +123,7 @@ pub fn fixture_json(f: &Fixture, p: &FixtureParams) -> Value {
         "locator_centers": f.locator_centers.iter().map(p3).collect::<Vec<_>>(),
         "plate_separation": num(f.plate_separation),
         "plate_levels": plate_levels(&f.locators, f.plate_separation, p).map(num),
-        "pose": {"rotation": m3(&f.rotation), "translation": v3(&f.translation)},
+        "pose": ics_core::output::to_value(&f.pose).expect("a pose serializes"),
         "contacts": f.contacts.iter().map(p3).collect::<Vec<_>>(),
         "equilibrium_weights": f.equilibrium_weights.iter().map(|w| num(*w)).collect::<Vec<_>>(),
         "immobility_margin": num(f.immobility_margin),
@@ -244,7 +244,7 @@ pub fn run(a: FixtureArgs) -> anyhow::Result<()> {
         bad_input!("--limit must be at least 1");
     }
     let types: TypeSelection = a.kind.into();
-    let pruning: Pruning = a.pruning.into();
+    let pruning: Pruning = a.pruning;
     if let Some(dir) = &a.svg {
         if let Err(e) = std::fs::create_dir_all(dir) {
             bad_input!("--svg {}: cannot create the folder: {e}", dir.display());

@@ -3,17 +3,15 @@
 
 use crate::bad_input;
 use crate::error::InputError;
-use crate::shared::outdir::OutDir;
+use crate::no_solution;
+use crate::out::{print_json, write_stdout, OutDir};
 use clap::{Args, Subcommand};
 use ics_core::math::{Pose2, Real};
+use ics_core::report::PartReport;
 use ics_friction::four::{self, FourRobotSetting};
-use ics_friction::report::{
-    FourRobotCounts, FourRobotReport, FrictionParams, JammingReport, PolygonPart,
-};
+use ics_friction::report::{FourRobotCounts, FourRobotReport, FrictionParams, JammingReport};
 use ics_friction::sweep::{self, SweepParameter};
 use ics_friction::{FrictionError, JammingProblem, JammingSetting, Method, Parameter};
-use serde::Serialize;
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -137,29 +135,6 @@ fn user(e: FrictionError) -> anyhow::Error {
     }
 }
 
-/// The one place results reach stdout (until `crate::out` lands).
-fn print_json<T: Serialize>(command: &str, result: &T) -> anyhow::Result<()> {
-    let doc = ics_core::output::Document::new(command, result);
-    let mut out = std::io::stdout().lock();
-    let r = ics_core::output::to_writer_pretty(&mut out, &doc)
-        .and_then(|_| writeln!(out))
-        .and_then(|_| out.flush());
-    match r {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(anyhow::anyhow!("cannot write the result: {e}")),
-        Ok(()) => Ok(()),
-    }
-}
-
-fn print_text(s: &str) -> anyhow::Result<()> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(s.as_bytes()).and_then(|_| out.flush()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(anyhow::anyhow!("cannot write the result: {e}")),
-        Ok(()) => Ok(()),
-    }
-}
-
 fn parse_edges(s: &str) -> anyhow::Result<[usize; 3]> {
     let v: Vec<&str> = s.split(',').map(str::trim).collect();
     if v.len() != 3 {
@@ -262,12 +237,7 @@ fn run_range(a: RangeArgs) -> anyhow::Result<()> {
             Some((p, sweep::values(from, to, a.steps).map_err(user)?))
         }
     };
-    let dir = a
-        .setting
-        .svg
-        .as_deref()
-        .map(|d| OutDir::prepare(d, "--svg"))
-        .transpose()?;
+    let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
     let t0 = Instant::now();
     let problem = JammingProblem::new(&s).map_err(user)?;
     let range = problem.range().map_err(user)?;
@@ -302,8 +272,9 @@ fn run_range(a: RangeArgs) -> anyhow::Result<()> {
         return print_json("jamming", &report);
     }
     let q = s.robots;
+    let shown = crate::text::printable(&name);
     let mut t = format!(
-        "{name}: edges {:?}, robots of radius {} at ({:.4}, {:.4}) ({:.4}, {:.4}) ({:.4}, {:.4}), push direction {}, α_f = {}\n",
+        "{shown}: edges {:?}, robots of radius {} at ({:.4}, {:.4}) ({:.4}, {:.4}) ({:.4}, {:.4}), push direction {}, α_f = {}\n",
         s.edges, s.robot_radius, q[0].x, q[0].y, q[1].x, q[1].y, q[2].x, q[2].y, deg(s.direction), deg(s.friction_angle)
     );
     t += &format!(
@@ -352,11 +323,11 @@ fn run_range(a: RangeArgs) -> anyhow::Result<()> {
     if let Some(d) = &a.setting.svg {
         t += &format!("wrote {}\n", d.display());
     }
-    print_text(&t)
+    write_stdout(&t)
 }
 
 fn parse_pair(s: &str) -> anyhow::Result<[Real; 2]> {
-    crate::cmd::parse_reals::<2>(s, "pushers", "t1,t2")
+    crate::opts::parse_reals::<2>(s, "pushers", "t1,t2")
 }
 
 fn run_four(a: FourArgs) -> anyhow::Result<()> {
@@ -371,7 +342,7 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
             a.start_fraction
         );
     }
-    let [x, y, th] = crate::cmd::parse_reals::<3>(&a.pose, "pose", "x,y,θ")?;
+    let [x, y, th] = crate::opts::parse_reals::<3>(&a.pose, "pose", "x,y,θ")?;
     let pose = Pose2::new(x, y, th);
     let given = pushers.map(|p| FourRobotSetting {
         base: s.clone(),
@@ -386,12 +357,7 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
             bad_input!("--pushers: need 0 < t1 < {tc:.6} < t2 < 1 (fractions of edge {}, {tc:.6} being the grasp's foot), got {t1},{t2}", s.edges[0]);
         }
     }
-    let dir = a
-        .setting
-        .svg
-        .as_deref()
-        .map(|d| OutDir::prepare(d, "--svg"))
-        .transpose()?;
+    let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
     let t0 = Instant::now();
     let check = given.as_ref().map(four::check).transpose().map_err(user)?;
     let search = four::search(&s, a.grid, a.start_fraction).map_err(user)?;
@@ -412,7 +378,7 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
     };
     let plan = chosen.as_ref().map(|(g, c)| four::plan(g, c, pose));
     let report = FourRobotReport {
-        part: PolygonPart::new(&name, &s.polygon),
+        part: PartReport::polygon(&name, &s.polygon),
         friction: FrictionParams::of(&s),
         edges: s.edges,
         robots: s.robots.map(|p| [p.x, p.y]),
@@ -450,8 +416,9 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
     if a.setting.json {
         print_json("jamming four-robots", &report)?;
     } else {
+        let shown = crate::text::printable(&name);
         let mut t = format!(
-            "{name}: four-robot push on edge {} (foot at {:.4} of the edge), α_f = {}: {} of {} placements jam-free; largest jam-free friction angle {}\n",
+            "{shown}: four-robot push on edge {} (foot at {:.4} of the edge), α_f = {}: {} of {} placements jam-free; largest jam-free friction angle {}\n",
             s.edges[0],
             report.foot_fraction,
             deg(s.friction_angle),
@@ -480,15 +447,14 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
         if let Some(d) = &a.setting.svg {
             t += &format!("wrote {}\n", d.display());
         }
-        print_text(&t)?;
+        write_stdout(&t)?;
     }
     if report.plan.is_none() {
-        eprintln!(
+        no_solution!(
             "no jam-free placement for friction angle {} (the largest friction angle for which some placement is jam-free is {})",
             deg(s.friction_angle),
             deg(report.search.max_friction_angle)
         );
-        std::process::exit(3);
     }
     Ok(())
 }
