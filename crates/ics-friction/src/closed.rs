@@ -1,9 +1,9 @@
 //! The W = 0 jamming range in closed form (thesis §7.3, §7.3.2).
 //!
 //! At orientation θ on the contact curve, let the three cone edges on the
-//! same side be `d_i = R(θ + φ) n_i` (φ = −α_f: the clockwise edges, φ =
-//! +α_f: the counter-clockwise ones) through the contact points `p_i = q_i
-//! + r R(θ) n_i`. A uniform rotation keeps the equilibrium weights `w`, so
+//! same side be `d_i = R(θ + φ) n_i` (φ = −α_f for the clockwise edges,
+//! φ = α_f for the counter-clockwise ones) through the contact points
+//! `p_i = q_i + r R(θ) n_i`. A uniform rotation keeps the equilibrium weights `w`, so
 //! the three edges carry balanced forces `w_i d_i` and meet in one point iff
 //! their moment vanishes:
 //!

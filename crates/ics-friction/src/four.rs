@@ -152,7 +152,7 @@ fn critical_curves(t: &PushLine) -> Vec<Curve> {
                 Trig::default()
             };
             for (end, eta) in [(0, l[i].eta_min), (1, l[i].eta_max)] {
-                let p = Trig::constant(base / den - eta).add(nw.scale(-1.0 / den));
+                let p = Trig::constant(base / den - eta).plus(nw.scale(-1.0 / den));
                 out.push(Curve {
                     robot: i,
                     against: k,
@@ -170,7 +170,7 @@ fn critical_curves(t: &PushLine) -> Vec<Curve> {
 /// first root of `F0 + s G` away from 0, `None` if the contact becomes
 /// impossible (G ≤ 0) first.
 fn half_range(t: &PushLine, s: Real, sign: Real) -> Option<Real> {
-    let f = t.f0.add(t.g.scale(s));
+    let f = t.f0.plus(t.g.scale(s));
     let roots = solve_cos_sin(f.c, f.s, -f.k);
     let end = roots
         .into_iter()
@@ -232,7 +232,7 @@ pub fn cage_opening(s: &FourRobotSetting) -> Result<Option<FourCage>, FrictionEr
                 consider(-c.p.eval(0.0) / q0, 0.0, &c);
             }
             // (2) Crossing of the contact curve: P G − Q F0 = 0.
-            let tq: TrigQuadratic = crate::trig::sub(c.p.mul(t.g), c.q.mul(t.f0));
+            let tq: TrigQuadratic = crate::trig::sub(c.p.times(t.g), c.q.times(t.f0));
             for th in tq.solve() {
                 let g = t.g.eval(th);
                 if g > 1e-14 {

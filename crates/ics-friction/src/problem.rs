@@ -82,8 +82,8 @@ impl PushLine {
         let mut f0 = Trig::default();
         for i in 0..3 {
             f0 = f0
-                .add(Trig::constant(weights[i] * lines[i].offset))
-                .add(Trig::rotated_dot(&lines[i].normal, &robots[i].coords).scale(-weights[i]));
+                .plus(Trig::constant(weights[i] * lines[i].offset))
+                .plus(Trig::rotated_dot(&lines[i].normal, &robots[i].coords).scale(-weights[i]));
         }
         let g = Trig::rotated_dot(&lines[0].normal, &open).scale(-weights[0]);
         PushLine {
@@ -134,13 +134,13 @@ impl PushLine {
         ];
         let mut a = Trig::constant(self.radius * (0..3).map(|i| l[i] * phi[i].sin()).sum::<Real>());
         for i in 0..3 {
-            a = a.add(
+            a = a.plus(
                 Trig::cross_rotated(&self.robots[i].coords, &self.lines[i].normal, phi[i])
                     .scale(l[i]),
             );
         }
         let b = Trig::cross_rotated(&self.open, &self.lines[0].normal, phi[0]).scale(l[0]);
-        sub(a.mul(self.g), b.mul(self.f0))
+        sub(a.times(self.g), b.times(self.f0))
     }
 
     /// The general quartic `Q_φ = (A + r sin φ) G − B F0` of §7.3.2 for the
@@ -149,12 +149,12 @@ impl PushLine {
         let w = self.weights;
         let mut a = Trig::constant(self.radius * phi.sin());
         for i in 0..3 {
-            a = a.add(
+            a = a.plus(
                 Trig::cross_rotated(&self.robots[i].coords, &self.lines[i].normal, phi).scale(w[i]),
             );
         }
         let b = Trig::cross_rotated(&self.open, &self.lines[0].normal, phi).scale(w[0]);
-        sub(a.mul(self.g), b.mul(self.f0))
+        sub(a.times(self.g), b.times(self.f0))
     }
 
     /// Whether an equilibrium exists at orientation θ (on the contact

@@ -53,7 +53,7 @@ impl Trig {
         }
     }
     /// `self + o`.
-    pub fn add(self, o: Trig) -> Trig {
+    pub fn plus(self, o: Trig) -> Trig {
         Trig {
             k: self.k + o.k,
             c: self.c + o.c,
@@ -61,7 +61,7 @@ impl Trig {
         }
     }
     /// The product `self · o` as a quadratic form in `(cos θ, sin θ)`.
-    pub fn mul(self, o: Trig) -> TrigQuadratic {
+    pub fn times(self, o: Trig) -> TrigQuadratic {
         TrigQuadratic {
             k0: self.k * o.k,
             kc: self.k * o.c + self.c * o.k,
@@ -169,7 +169,7 @@ mod tests {
                 c: 0.4,
                 s: 0.1,
             };
-            assert!((a.mul(b).eval(th) - a.eval(th) * b.eval(th)).abs() < 1e-12);
+            assert!((a.times(b).eval(th) - a.eval(th) * b.eval(th)).abs() < 1e-12);
         }
     }
 }

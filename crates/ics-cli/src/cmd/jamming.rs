@@ -21,9 +21,9 @@ use std::time::Instant;
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct JammingArgs {
     #[command(subcommand)]
-    command: Option<JammingCommand>,
+    command: Option<Box<JammingCommand>>,
     #[command(flatten)]
-    range: RangeArgs,
+    range: Box<RangeArgs>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -107,9 +107,9 @@ struct FourArgs {
 
 /// Dispatch.
 pub fn run(a: JammingArgs) -> anyhow::Result<()> {
-    match a.command {
+    match a.command.map(|c| *c) {
         Some(JammingCommand::FourRobots(f)) => run_four(f),
-        None => run_range(a.range),
+        None => run_range(*a.range),
     }
 }
 
