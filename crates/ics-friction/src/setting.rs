@@ -38,8 +38,11 @@ pub struct Support {
 /// robot i touches the grown edge `edges[i]` with its centre at `robots[i]`
 /// and the three contact normals meet in one point. Robots 1 and 2 stay
 /// fixed; robot 0 moves along the line through `robots[0]` with unit
-/// direction `(cos direction, sin direction)` toward the polygon (the
-/// thesis's trajectory line at α = direction + π). The object orientation θ
+/// direction `(cos direction, sin direction)` toward the polygon. (In the
+/// same frame the thesis's line orientation α is `direction + π`; its
+/// figures push the top edge, ours the bottom one, and the two scenes
+/// differ by a rotation by π, so the figures' α equals our `direction`;
+/// docs/theory.md.) The object orientation θ
 /// is measured from the immobilized one, counter-clockwise positive.
 ///
 /// ```

@@ -405,3 +405,37 @@ fn bad_placements_are_rejected() {
         assert_eq!(e.parameter(), Some(ics_friction::Parameter::Placement));
     }
 }
+
+/// The four-robot report serializes through the workspace's writer and
+/// validates against its JSON schema.
+#[test]
+fn report_matches_its_schema() {
+    use ics_friction::report::{FourRobotCounts, FourRobotReport, FrictionParams};
+    let base = unit_triangle(0.02, 10f64.to_radians());
+    let s = FourRobotSetting::new(base.clone(), [0.2, 0.8]);
+    let c = four::check(&s).unwrap();
+    let search = four::search(&base, 2, 1.0).unwrap();
+    let plan = four::plan(&s, &c, Pose2::identity());
+    let rep = FourRobotReport {
+        part: ics_core::report::PartReport::polygon("unit", &base.polygon),
+        friction: FrictionParams::of(&base),
+        edges: base.edges,
+        robots: base.robots.map(|p| [p.x, p.y]),
+        direction: base.direction,
+        foot_fraction: four::foot_fraction(&base),
+        counts: FourRobotCounts {
+            placements: search.placements.len(),
+            jam_free: search.jam_free.len(),
+        },
+        seconds: 0.0,
+        check: Some(c),
+        search,
+        plan: Some(plan),
+    };
+    let v = ics_core::output::to_value(&rep).unwrap();
+    let schema = serde_json::to_value(schemars::schema_for!(FourRobotReport)).unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    let errors: Vec<String> = validator.iter_errors(&v).map(|e| e.to_string()).collect();
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!(v["plan"]["steps"][0]["motion"], "line");
+}
