@@ -46,6 +46,8 @@ enum Command {
     /// Three disc robots: grasp, cage and manipulate a polygon (thesis ch. 5)
     #[command(subcommand)]
     Robots(cmd::robots::RobotsCommand),
+    /// Jamming of push grasps under Coulomb friction, and jam-free grasping with four robots (thesis ch. 7)
+    Jamming(cmd::jamming::JammingArgs),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -64,6 +66,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Grasp(a) => cmd::grasp::run(a),
         Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Robots(c) => cmd::robots::run(c),
+        Command::Jamming(a) => cmd::jamming::run(a),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
         Command::Schema(a) => cmd::schema::run(a),

@@ -20,6 +20,8 @@ pub enum BenchCommand {
     Load(super::bench_load::LoadBench),
     /// Serialization throughput of the typed results (JSON and JSONL)
     Output(super::bench_output::OutputBench),
+    /// Ch. 7: jamming ranges by closed form, quartic and LP, the sweeps of §7.4, the four-robot search
+    Jamming(super::bench_jamming::JammingBench),
 }
 
 /// Arguments of `ics bench manipulate`.
@@ -47,6 +49,7 @@ pub fn run(c: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Pose(a) => super::bench_fixture::pose(a),
         BenchCommand::Load(a) => super::bench_load::run(a),
         BenchCommand::Output(a) => super::bench_output::run(a),
+        BenchCommand::Jamming(a) => super::bench_jamming::jamming(a),
     }
 }
 
