@@ -4,7 +4,6 @@
 //! pruning.
 
 use crate::bounds::{margin_bound, vertical_offsets, UpCone};
-use std::collections::HashMap;
 use crate::faces::{distance_ranges, equilibrium_subfaces, equilibrium_weights};
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::{ConvexPolyhedron, DistanceRange};
@@ -12,6 +11,7 @@ use ics_core::math::{Real, Vector3};
 use ics_core::Pruning;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 
 /// Which fixture types to plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
@@ -237,7 +237,12 @@ pub fn assignments(
         if all[i].kind != FixtureType::I || all[i].faces[0] < all[i].faces[2] {
             continue;
         }
-        let want = [all[i].faces[2], all[i].faces[3], all[i].faces[0], all[i].faces[1]];
+        let want = [
+            all[i].faces[2],
+            all[i].faces[3],
+            all[i].faces[0],
+            all[i].faces[1],
+        ];
         all[i].flip_of = all
             .iter()
             .position(|b| b.kind == FixtureType::I && b.faces == want);

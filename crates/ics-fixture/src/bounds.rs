@@ -36,13 +36,7 @@ impl UpCone {
     pub fn new(normals: &[Vector3; 4], plate2: &[bool; 4]) -> Self {
         UpCone {
             normals: (0..4)
-                .map(|i| {
-                    if plate2[i] {
-                        -normals[i]
-                    } else {
-                        normals[i]
-                    }
-                })
+                .map(|i| if plate2[i] { -normals[i] } else { normals[i] })
                 .collect(),
         }
     }

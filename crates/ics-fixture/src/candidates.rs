@@ -25,6 +25,7 @@ use ics_core::lattice::{
     scan_shells2, scan_shells3, CircularShell, IndexBox, Lattice2, Lattice3, SphericalShell,
 };
 use ics_core::math::{Point2, Point3, Real};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A locator configuration to solve: the locators and their centres, with
 /// plate-2 centres given at δ = 0 (add `δ e_z`).
@@ -85,7 +86,7 @@ impl Grid {
 /// Number of `m`-tuples of integers whose first entry is 0 and whose span
 /// is at most `k − 1`: `k^m − (k − 1)^m` (one per translation class of
 /// tuples in `[0, k − 1]^m`).
-fn tuples1(k: u64, m: u32) -> u64 {
+fn tuples1(k: u128, m: u32) -> u128 {
     k.pow(m) - (k - 1).pow(m)
 }
 
@@ -93,7 +94,8 @@ fn tuples1(k: u64, m: u32) -> u64 {
 /// the box: cells spanning at most K − 1 on both axes, heights spanning at
 /// most H − 1 on each plate, one locator per hole), by inclusion–exclusion
 /// over coinciding holes. Type II: `(T₄ − 3T₃ + 2T₂)(H³ − (H−1)³)`; type
-/// I: `(T₄ − 2T₃ + T₂)(2H − 1)²`, with `T_m = (K^m − (K−1)^m)²`.
+/// I: `(T₄ − 2T₃ + T₂)(2H − 1)²`, with `T_m = (K^m − (K−1)^m)²`. Counts
+/// beyond `u64::MAX` (K = 100 with H = 1000) saturate.
 ///
 /// ```
 /// use ics_fixture::candidates::box_count;
@@ -102,15 +104,17 @@ fn tuples1(k: u64, m: u32) -> u64 {
 /// // the tests).
 /// assert_eq!(box_count(FixtureType::II, 2, 1), 225 - 3 * 49 + 2 * 9);
 /// assert_eq!(box_count(FixtureType::I, 2, 1), 225 - 2 * 49 + 9);
+/// assert_eq!(box_count(FixtureType::II, 100, 1000), u64::MAX);
 /// ```
 pub fn box_count(kind: FixtureType, grid: usize, heights: usize) -> u64 {
-    let k = grid as u64;
-    let h = heights as u64;
+    let k = grid as u128;
+    let h = heights as u128;
     let t = |m: u32| tuples1(k, m).pow(2);
-    match kind {
+    let n = match kind {
         FixtureType::II => (t(4) - 3 * t(3) + 2 * t(2)) * tuples1(h, 3),
         FixtureType::I => (t(4) - 2 * t(3) + t(2)) * tuples1(h, 2).pow(2),
-    }
+    };
+    u64::try_from(n).unwrap_or(u64::MAX)
 }
 
 fn shell(c: Point3, r: &DistanceRange) -> SphericalShell {
@@ -281,9 +285,22 @@ impl CandidateScan<'_> {
 
     /// Visit every candidate whose locator 2 is at `l2`.
     pub fn for_each(&self, l2: [i64; 3], visit: &mut dyn FnMut(&Candidate)) {
+        self.for_each_until(l2, visit, None)
+    }
+
+    /// [`CandidateScan::for_each`] that returns early once `stop` is set
+    /// (checked before each locator 3 and every few thousand locators 4).
+    pub fn for_each_until(
+        &self,
+        l2: [i64; 3],
+        visit: &mut dyn FnMut(&Candidate),
+        stop: Option<&AtomicBool>,
+    ) {
+        let never = AtomicBool::new(false);
+        let stop = stop.unwrap_or(&never);
         match self.kind {
-            FixtureType::II => self.type_ii(l2, visit),
-            FixtureType::I => self.type_i(l2, visit),
+            FixtureType::II => self.type_ii(l2, visit, stop),
+            FixtureType::I => self.type_i(l2, visit, stop),
         }
     }
 
@@ -296,7 +313,12 @@ impl CandidateScan<'_> {
         n
     }
 
-    fn type_ii(&self, [x2, y2, h2]: [i64; 3], visit: &mut dyn FnMut(&Candidate)) {
+    fn type_ii(
+        &self,
+        [x2, y2, h2]: [i64; 3],
+        visit: &mut dyn FnMut(&Candidate),
+        stop: &AtomicBool,
+    ) {
         let g = self.grid;
         let c1 = Point3::origin();
         let c2 = g.point(x2, y2, h2 as Real * g.step);
@@ -342,6 +364,9 @@ impl CandidateScan<'_> {
             }
         }
         for [x3, y3, h3] in l3s {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
             let c3 = g.point(x3, y3, h3 as Real * g.step);
             let (xl, xh) = Grid::span_bounds(&[0, x2, x3], g.cells);
             let (yl, yh) = Grid::span_bounds(&[0, y2, y3], g.cells);
@@ -416,7 +441,7 @@ impl CandidateScan<'_> {
         }
     }
 
-    fn type_i(&self, [x2, y2, h2]: [i64; 3], visit: &mut dyn FnMut(&Candidate)) {
+    fn type_i(&self, [x2, y2, h2]: [i64; 3], visit: &mut dyn FnMut(&Candidate), stop: &AtomicBool) {
         let g = self.grid;
         let c1 = Point3::origin();
         let c2 = g.point(x2, y2, h2 as Real * g.step);
@@ -445,7 +470,10 @@ impl CandidateScan<'_> {
                 // Plate 2's largest relative height is not known yet: take
                 // the most permissive (0, the first locator's).
                 let lo = self.delta_floor(h2.max(0), 0);
-                let window = [self.z_window(0, 2, 0.0, 0.0), self.z_window(1, 2, c2.z, 0.0)];
+                let window = [
+                    self.z_window(0, 2, 0.0, 0.0),
+                    self.z_window(1, 2, c2.z, 0.0),
+                ];
                 for [x, y] in cells {
                     let p = g.point(x, y, 0.0);
                     let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
@@ -459,6 +487,9 @@ impl CandidateScan<'_> {
             }
         }
         for ([x3, y3], z3) in l3s {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
             let c3 = g.point(x3, y3, 0.0);
             let (xl, xh) = Grid::span_bounds(&[0, x2, x3], g.cells);
             let (yl, yh) = Grid::span_bounds(&[0, y2, y3], g.cells);
@@ -516,13 +547,19 @@ impl CandidateScan<'_> {
                         }
                     });
                     let shells = [shell(c1, &r[0][3]), shell(c2, &r[1][3])];
-                    for [x, y, h4] in l4s {
+                    for (k, [x, y, h4]) in l4s.into_iter().enumerate() {
+                        if k % 4096 == 4095 && stop.load(Ordering::Relaxed) {
+                            return;
+                        }
                         let p = g.point(x, y, 0.0);
                         let lo = self.delta_floor(h2.max(0), h4.max(0));
                         let drop = h4 as Real * g.step;
                         let mut z = delta_spans(&shells, p.x, p.y, drop, lo, self.eps);
                         intersect(&mut z, &z3);
-                        for w in [self.z_window(0, 3, 0.0, drop), self.z_window(1, 3, c2.z, drop)] {
+                        for w in [
+                            self.z_window(0, 3, 0.0, drop),
+                            self.z_window(1, 3, c2.z, drop),
+                        ] {
                             intersect(&mut z, &[w]);
                         }
                         if !z.is_empty() {

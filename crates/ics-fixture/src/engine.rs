@@ -142,12 +142,19 @@ impl Plan {
     pub fn estimated_candidates(&self) -> u64 {
         self.order
             .iter()
-            .map(|&u| self.units[u].cost * self.multiplicity(self.units[u].asg as usize))
-            .sum()
+            .map(|&u| {
+                self.units[u]
+                    .cost
+                    .saturating_mul(self.multiplicity(self.units[u].asg as usize))
+            })
+            .fold(0u64, u64::saturating_add)
     }
     /// Estimated pose systems to solve in this shard.
     pub fn estimated_systems(&self) -> u64 {
-        self.order.iter().map(|&u| self.units[u].cost).sum()
+        self.order
+            .iter()
+            .map(|&u| self.units[u].cost)
+            .fold(0u64, u64::saturating_add)
     }
     /// Bytes the run holds besides its output: the units, the assignments,
     /// the window of buffered results, and `kept` fixtures (e.g. the best N
@@ -267,7 +274,7 @@ fn process(
     let scan = plan.scan(i);
     let mut r = UnitResult::default();
     let mut images = Vec::with_capacity(8);
-    scan.for_each(unit.l2, &mut |c| {
+    scan.for_each_until(unit.l2, &mut |c| {
         if r.failure.is_some() || (r.candidates % 1024 == 0 && stop.load(Ordering::Relaxed)) {
             return;
         }
@@ -297,7 +304,7 @@ fn process(
                 r.fixtures.push(g);
             }
         }
-    });
+    }, Some(stop));
     r
 }
 
@@ -342,7 +349,8 @@ pub fn execute(
             .map(|&u| {
                 let unit = &plan.units[u];
                 let mut k = 0u64;
-                plan.scan(unit.asg as usize).for_each(unit.l2, &mut |_| k += 1);
+                plan.scan(unit.asg as usize)
+                    .for_each(unit.l2, &mut |_| k += 1);
                 k * plan.multiplicity(unit.asg as usize)
             })
             .sum();
@@ -393,7 +401,8 @@ pub fn execute(
                 }
                 {
                     let mut g = results.lock().expect("results lock");
-                    while k >= handed.load(Ordering::Relaxed) + win && !stop.load(Ordering::Relaxed) {
+                    while k >= handed.load(Ordering::Relaxed) + win && !stop.load(Ordering::Relaxed)
+                    {
                         g = ready.wait(g).expect("results lock");
                     }
                 }
@@ -447,7 +456,7 @@ pub fn execute(
                 sink(f);
             }
             done += 1;
-            done_cost += unit.cost;
+            done_cost = done_cost.saturating_add(unit.cost);
             handed.store(done, Ordering::Relaxed);
             ready.notify_all();
             progress(done_cost, total_cost);

@@ -321,7 +321,7 @@ pub fn enumerate_fixtures_cancellable(
 pub(crate) fn count_none(asg: &[Assignment], params: &FixtureParams) -> u64 {
     asg.iter()
         .map(|a| box_count(a.kind, params.grid, params.heights))
-        .sum()
+        .fold(0u64, u64::saturating_add)
 }
 
 /// The thesis's candidate counts of a pruning mode (Table 3.1), by plain

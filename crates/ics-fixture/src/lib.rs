@@ -41,13 +41,13 @@ pub mod verify;
 pub mod work;
 
 pub use assignment::{Assignment, TypeSelection};
+pub use engine::{execute, plan, Plan, RunOptions, RunOutcome, StopReason};
 pub use enumerate::{
     all_fixtures, enumerate_fixtures, enumerate_fixtures_cancellable, FixtureCounts, FixtureSet,
     SearchOptions,
 };
-pub use engine::{execute, plan, Plan, RunOptions, RunOutcome, StopReason};
 pub use fixture::{Fixture, Locator};
-pub use report::{DeviceReport, FixtureEntry, FixtureReport, ShardHeader, ShardTrailer};
-pub use work::Shard;
 pub use ics_core::Pruning;
 pub use params::{FixtureError, FixtureParams, FixtureType};
+pub use report::{DeviceReport, FixtureEntry, FixtureReport, ShardHeader, ShardTrailer};
+pub use work::Shard;

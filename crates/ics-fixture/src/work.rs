@@ -89,7 +89,9 @@ fn lens_volume(a: Real, b: Real, d: Real) -> Real {
 /// Volume of the intersection of two spherical shells (inclusion–exclusion
 /// over the four ball–ball lenses).
 fn shell_shell_volume(r1: &DistanceRange, r2: &DistanceRange, d: Real) -> Real {
-    (lens_volume(r1.max, r2.max, d) - lens_volume(r1.min, r2.max, d) - lens_volume(r1.max, r2.min, d)
+    (lens_volume(r1.max, r2.max, d)
+        - lens_volume(r1.min, r2.max, d)
+        - lens_volume(r1.max, r2.min, d)
         + lens_volume(r1.min, r2.min, d))
     .max(0.0)
 }
@@ -112,7 +114,12 @@ fn lens_area(a: Real, b: Real, d: Real) -> Real {
 }
 
 /// The estimated number of candidate configurations of one unit.
-pub fn unit_cost(kind: FixtureType, grid: &Grid, ranges: Option<&[[DistanceRange; 4]; 4]>, l2: [i64; 3]) -> u64 {
+pub fn unit_cost(
+    kind: FixtureType,
+    grid: &Grid,
+    ranges: Option<&[[DistanceRange; 4]; 4]>,
+    l2: [i64; 3],
+) -> u64 {
     let cell2 = grid.pitch * grid.pitch;
     let cell3 = cell2 * grid.step;
     let k = (2 * grid.cells + 1) as Real;
@@ -192,8 +199,9 @@ pub fn shard_units(units: &[Unit], shard: Shard) -> Vec<usize> {
     let mut by_cost: Vec<usize> = (0..units.len()).collect();
     by_cost.sort_by(|&a, &b| units[b].cost.cmp(&units[a].cost).then(a.cmp(&b)));
     // Least-loaded shard: a binary heap keyed by (load, shard index).
-    let mut heap: std::collections::BinaryHeap<std::cmp::Reverse<(u64, usize)>> =
-        (0..shard.count).map(|s| std::cmp::Reverse((0, s))).collect();
+    let mut heap: std::collections::BinaryHeap<std::cmp::Reverse<(u64, usize)>> = (0..shard.count)
+        .map(|s| std::cmp::Reverse((0, s)))
+        .collect();
     let mut mine = Vec::new();
     for i in by_cost {
         let std::cmp::Reverse((load, s)) = heap.pop().expect("at least one shard");
@@ -225,11 +233,19 @@ mod tests {
     fn lens_formulas_match_sampling() {
         let mut rng = ics_core::rng::SplitMix64::new(2);
         for _ in 0..20 {
-            let (a, b, d) = (rng.uniform(0.5, 2.0), rng.uniform(0.5, 2.0), rng.uniform(0.0, 3.0));
+            let (a, b, d) = (
+                rng.uniform(0.5, 2.0),
+                rng.uniform(0.5, 2.0),
+                rng.uniform(0.0, 3.0),
+            );
             let n = 200_000;
             let (mut hit3, mut hit2) = (0, 0);
             for _ in 0..n {
-                let p = [rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)];
+                let p = [
+                    rng.uniform(-2.0, 2.0),
+                    rng.uniform(-2.0, 2.0),
+                    rng.uniform(-2.0, 2.0),
+                ];
                 let in_a = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= a * a;
                 let in_b = (p[0] - d).powi(2) + p[1] * p[1] + p[2] * p[2] <= b * b;
                 hit3 += (in_a && in_b) as u32;
@@ -239,8 +255,16 @@ mod tests {
             }
             let v = hit3 as Real / n as Real * 64.0;
             let s = hit2 as Real / n as Real * 16.0;
-            assert!((v - lens_volume(a, b, d)).abs() < 0.08, "{a} {b} {d}: {v} {}", lens_volume(a, b, d));
-            assert!((s - lens_area(a, b, d)).abs() < 0.05, "{a} {b} {d}: {s} {}", lens_area(a, b, d));
+            assert!(
+                (v - lens_volume(a, b, d)).abs() < 0.08,
+                "{a} {b} {d}: {v} {}",
+                lens_volume(a, b, d)
+            );
+            assert!(
+                (s - lens_area(a, b, d)).abs() < 0.05,
+                "{a} {b} {d}: {s} {}",
+                lens_area(a, b, d)
+            );
         }
     }
 

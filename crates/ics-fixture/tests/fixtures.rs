@@ -320,7 +320,8 @@ fn solver_finds_every_pose_of_real_candidates() {
         })
     };
     for a in asg.iter().step_by((asg.len() / 20).max(1)).take(20) {
-        let scan = CandidateScan::plain(a.kind, Grid::new(&p), a.ranges(Pruning::Shells), 1e-9, 0.0);
+        let scan =
+            CandidateScan::plain(a.kind, Grid::new(&p), a.ranges(Pruning::Shells), 1e-9, 0.0);
         let mut cands = Vec::new();
         for l2 in scan.second_locators() {
             scan.for_each(l2, &mut |c| cands.push(*c));

@@ -3,11 +3,11 @@
 //! and PHCpack).
 
 use clap::Args;
+use ics_core::geometry::ConvexPolyhedron;
 use ics_core::homotopy::HomotopyOptions;
 use ics_fixture::planted::planted_problem;
 use ics_fixture::pose::{solve_pose, PoseProblem};
 use ics_fixture::system::{reference_solutions, ThesisSystem};
-use ics_core::geometry::ConvexPolyhedron;
 use ics_fixture::{
     enumerate_fixtures, execute, plan, FixtureCounts, FixtureParams, FixtureType, Pruning,
     RunOptions, SearchOptions, Shard, TypeSelection,
@@ -164,12 +164,20 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
         crate::bad_input!("{e}");
     }
     if a.block_max_grid == 1 || a.block_max_grid == 2 || a.block_max_grid > 12 {
-        crate::bad_input!("--block-max-grid must be 0 (skip) or between 3 and 12, got {}", a.block_max_grid);
+        crate::bad_input!(
+            "--block-max-grid must be 0 (skip) or between 3 and 12, got {}",
+            a.block_max_grid
+        );
     }
     if a.project_grid != 0 && (a.project_grid < 3 || a.project_grid > 20) {
-        crate::bad_input!("--project-grid must be 0 (skip) or between 3 and 20, got {}", a.project_grid);
+        crate::bad_input!(
+            "--project-grid must be 0 (skip) or between 3 and 20, got {}",
+            a.project_grid
+        );
     }
-    if a.project_grid != 0 && (a.project_shards < 2 || a.project_sample == 0 || a.project_sample > a.project_shards) {
+    if a.project_grid != 0
+        && (a.project_shards < 2 || a.project_sample == 0 || a.project_sample > a.project_shards)
+    {
         crate::bad_input!(
             "--project-shards must be at least 2 and --project-sample between 1 and --project-shards (got {} and {})",
             a.project_shards,
@@ -177,7 +185,10 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
         );
     }
     if a.shard_grid != 0 && !(3..=12).contains(&a.shard_grid) {
-        crate::bad_input!("--shard-grid must be 0 (skip) or between 3 and 12, got {}", a.shard_grid);
+        crate::bad_input!(
+            "--shard-grid must be 0 (skip) or between 3 and 12, got {}",
+            a.shard_grid
+        );
     }
     let block = if a.block_max_grid > 0 || a.shard_grid > 0 || a.project_grid > 0 {
         Some(ics_io::load_polyhedron(&a.block)?.1)
@@ -252,12 +263,16 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
             new.counts.fixtures,
             new.by_type.0,
             new.by_type.1,
-            old.as_ref().map_or("-".into(), |o| o.counts.systems_solved.to_string()),
-            old.as_ref().map_or("-".into(), |o| format!("{:.2}", o.secs)),
+            old.as_ref()
+                .map_or("-".into(), |o| o.counts.systems_solved.to_string()),
+            old.as_ref()
+                .map_or("-".into(), |o| format!("{:.2}", o.secs)),
             new.counts.systems_solved,
             new.secs,
-            old.as_ref().map_or("-".into(), |o| format!("{:.2}×", o.secs / new.secs)),
-            old.as_ref().map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
+            old.as_ref()
+                .map_or("-".into(), |o| format!("{:.2}×", o.secs / new.secs)),
+            old.as_ref()
+                .map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
             per_fixture(&new.counts)
         );
     }
@@ -300,9 +315,12 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                 per_fixture(&new.counts),
                 new.first.map_or("-".into(), |f| format!("{f:.2}")),
                 new.secs,
-                old.as_ref().map_or("-".into(), |o| o.counts.systems_solved.to_string()),
-                old.as_ref().map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
-                old.as_ref().map_or("-".into(), |o| format!("{:.1}", o.secs)),
+                old.as_ref()
+                    .map_or("-".into(), |o| o.counts.systems_solved.to_string()),
+                old.as_ref()
+                    .map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
+                old.as_ref()
+                    .map_or("-".into(), |o| format!("{:.1}", o.secs)),
             );
         }
     }
@@ -327,8 +345,16 @@ fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
     let one = on_threads(1, || enumerate(block, &p, true, Shard::WHOLE))??;
     let t = Instant::now();
     let (a, b) = std::thread::scope(|s| {
-        let h0 = s.spawn(|| on_threads(1, || enumerate(block, &p, true, Shard { index: 0, count: 2 })));
-        let h1 = s.spawn(|| on_threads(1, || enumerate(block, &p, true, Shard { index: 1, count: 2 })));
+        let h0 = s.spawn(|| {
+            on_threads(1, || {
+                enumerate(block, &p, true, Shard { index: 0, count: 2 })
+            })
+        });
+        let h1 = s.spawn(|| {
+            on_threads(1, || {
+                enumerate(block, &p, true, Shard { index: 1, count: 2 })
+            })
+        });
         (h0.join(), h1.join())
     });
     let wall = t.elapsed().as_secs_f64();
@@ -336,14 +362,20 @@ fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
     let b = b.map_err(|_| anyhow::anyhow!("shard 1 panicked"))???;
     let merged = a.counts.fixtures + b.counts.fixtures;
     if merged != one.counts.fixtures {
-        anyhow::bail!("the two shards found {merged} fixtures, one run {}", one.counts.fixtures);
+        anyhow::bail!(
+            "the two shards found {merged} fixtures, one run {}",
+            one.counts.fixtures
+        );
     }
     println!();
     println!("Local shards of the block at K = {k} (each shard one thread; the 2 shards run at the same time):");
     println!();
     println!("| shards | fixtures | wall time (s) | shard times (s) | speed-up |");
     println!("|---|---|---|---|---|");
-    println!("| 1 | {} | {:.2} | {:.2} | 1× |", one.counts.fixtures, one.secs, one.secs);
+    println!(
+        "| 1 | {} | {:.2} | {:.2} | 1× |",
+        one.counts.fixtures, one.secs, one.secs
+    );
     println!(
         "| 2 | {} ({} + {}) | {:.2} | {:.2}, {:.2} | {:.2}× |",
         merged,
@@ -386,7 +418,13 @@ fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyho
         let shard = Shard { index: i, count: n };
         let r = on_threads(1, || enumerate(block, &p, true, shard))??;
         rates.push(r.secs / loads[i].max(1) as f64);
-        rows.push((i, loads[i], r.secs, r.counts.fixtures, r.counts.systems_solved));
+        rows.push((
+            i,
+            loads[i],
+            r.secs,
+            r.counts.fixtures,
+            r.counts.systems_solved,
+        ));
     }
     let rate_max = rates.iter().cloned().fold(0.0, f64::max);
     let rate_mean = rates.iter().sum::<f64>() / rates.len() as f64;
@@ -404,7 +442,10 @@ fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyho
     println!("| shard | estimated candidates | time (s) | fixtures | systems solved | µs per estimated candidate |");
     println!("|---|---|---|---|---|---|");
     for (i, l, s, f, sys) in &rows {
-        println!("| {i}/{n} | {l} | {s:.2} | {f} | {sys} | {:.3} |", s / (*l).max(1) as f64 * 1e6);
+        println!(
+            "| {i}/{n} | {l} | {s:.2} | {f} | {sys} | {:.3} |",
+            s / (*l).max(1) as f64 * 1e6
+        );
     }
     println!();
     println!(

@@ -1,13 +1,13 @@
 //! Demo section: modular fixtures (ch. 3).
 
 use crate::report::{figure, table, Report, Section};
-use ics_fixture::verify::{probe_motions, verify_fixture};
-use ics_fixture::{
-    enumerate_fixtures, execute, plan, FixtureParams, FixtureSet, FixtureType, Pruning,
-    RunOptions, SearchOptions, TypeSelection,
-};
 use ics_core::report::PartReport;
 use ics_fixture::report::SearchReport;
+use ics_fixture::verify::{probe_motions, verify_fixture};
+use ics_fixture::{
+    enumerate_fixtures, execute, plan, FixtureParams, FixtureSet, FixtureType, Pruning, RunOptions,
+    SearchOptions, TypeSelection,
+};
 use ics_fixture::{DeviceReport, FixtureEntry, FixtureReport, Shard};
 use std::time::Instant;
 
@@ -51,7 +51,15 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     let run = RunOptions::for_pruning(Pruning::Full);
     let planned = plan(&part, &params, &opts, &run)?;
     let mut fixtures = Vec::new();
-    let outcome = execute(&part, &params, &opts, &run, &planned, &mut |f| fixtures.push(f), &|_, _| {})?;
+    let outcome = execute(
+        &part,
+        &params,
+        &opts,
+        &run,
+        &planned,
+        &mut |f| fixtures.push(f),
+        &|_, _| {},
+    )?;
     let set = FixtureSet {
         params,
         pruning: Pruning::Full,
