@@ -118,6 +118,29 @@ pub fn flood_fill(
     mode: FloodMode,
     params: &FloodParams,
 ) -> FloodResult {
+    flood(geo, robots, seed, mode, params, false).0
+}
+
+/// [`flood_fill`], also returning the centre pose of every visited cell
+/// (all of the component when the result is `Bounded`).
+pub fn flood_fill_poses(
+    geo: &Geometry,
+    robots: &[Point2; 3],
+    seed: &Pose2,
+    mode: FloodMode,
+    params: &FloodParams,
+) -> (FloodResult, Vec<Pose2>) {
+    flood(geo, robots, seed, mode, params, true)
+}
+
+fn flood(
+    geo: &Geometry,
+    robots: &[Point2; 3],
+    seed: &Pose2,
+    mode: FloodMode,
+    params: &FloodParams,
+    collect: bool,
+) -> (FloodResult, Vec<Pose2>) {
     let n_theta = ((2.0 * std::f64::consts::PI / params.dtheta).round() as i64).max(8);
     let dth = 2.0 * std::f64::consts::PI / n_theta as Real;
     let h = params.cell;
@@ -137,9 +160,17 @@ pub fn flood_fill(
             }
         })
     };
+    let poses = |seen: &HashSet<(i64, i64, i64)>| -> Vec<Pose2> {
+        if !collect {
+            return Vec::new();
+        }
+        let mut v: Vec<(i64, i64, i64)> = seen.iter().copied().collect();
+        v.sort_unstable();
+        v.into_iter().map(config).collect()
+    };
     let start = (0i64, 0i64, 0i64);
     if !keep(start) {
-        return FloodResult::SeedBlocked;
+        return (FloodResult::SeedBlocked, Vec::new());
     }
     let mut seen: HashSet<(i64, i64, i64)> = HashSet::new();
     seen.insert(start);
@@ -149,10 +180,10 @@ pub fn flood_fill(
     while let Some((_, c)) = heap.pop() {
         let d = ((c.0 * c.0 + c.1 * c.1) as Real).sqrt() * h;
         if d > params.bound {
-            return FloodResult::Escaped { cells: seen.len() };
+            return (FloodResult::Escaped { cells: seen.len() }, poses(&seen));
         }
         if seen.len() > params.max_cells {
-            return FloodResult::Inconclusive { cells: seen.len() };
+            return (FloodResult::Inconclusive { cells: seen.len() }, poses(&seen));
         }
         let nbrs = [
             (c.0 + 1, c.1, c.2),
@@ -170,5 +201,5 @@ pub fn flood_fill(
             }
         }
     }
-    FloodResult::Bounded { cells: seen.len() }
+    (FloodResult::Bounded { cells: seen.len() }, poses(&seen))
 }

@@ -16,9 +16,11 @@
 //!   independently of the closed forms.
 
 pub mod cage;
+pub mod envelope;
 pub mod error;
 pub mod flood;
 pub mod grasp;
+pub mod micad;
 pub mod motion;
 pub mod obstacles;
 pub mod planner;
