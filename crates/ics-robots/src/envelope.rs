@@ -577,6 +577,14 @@ impl Envelope {
         None
     }
 
+    /// A point of the body at a caged pose (vertex 0 at θ_L), `None` when
+    /// the ICS is empty.
+    pub fn witness_point(&self) -> Option<Point2> {
+        let [lo, _] = self.arc?;
+        let t = self.triangle(lo)[0];
+        Some(t + rotate2(&self.body[0].coords, lo))
+    }
+
     /// Whether the convex polygon `poly` (world, counter-clockwise) meets
     /// the envelope: an edge meets it, or the envelope lies inside `poly`.
     pub fn hits_polygon(&self, poly: &[Point2]) -> bool {

@@ -16,12 +16,16 @@
 //!   independently of the closed forms.
 
 pub mod cage;
+pub mod clearance;
 pub mod envelope;
 pub mod error;
 pub mod flood;
+pub mod follow;
+pub mod global;
 pub mod grasp;
 pub mod micad;
 pub mod motion;
+pub mod navigate;
 pub mod obstacles;
 pub mod planner;
 

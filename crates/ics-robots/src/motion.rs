@@ -28,11 +28,14 @@ use crate::grasp::{rotate, rotate_about, Grasp};
 use ics_core::math::Pose2;
 use ics_core::math::{Point2, Real, Vector2};
 use ics_core::roots::solve_cos_sin;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// How a robot moves in one step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// How a robot moves in one step (serialized as `"motion": "line"` or
+/// `"motion": "arc"` with `center` and `angle` beside it).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "motion", rename_all = "snake_case")]
 pub enum Motion {
     /// A straight segment from `from` to `to`.
     Line,
@@ -40,26 +43,37 @@ pub enum Motion {
     /// gives `to`.
     Arc {
         /// Centre of the arc.
+        #[schemars(with = "[f64; 2]")]
         center: Point2,
         /// Signed angle.
         angle: Real,
     },
 }
 
-/// One atomic motion of one robot.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// One motion of one robot. The same shape serves `ics robots plan` (one
+/// robot at a time, each step its own `group`) and `ics robots navigate`
+/// (the three robots of a `group` move together).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Step {
     /// Which robot moves (0-based, the grasp's numbering).
     pub robot: usize,
     /// How it moves.
+    #[serde(flatten)]
     pub motion: Motion,
     /// Start of the robot's centre.
+    #[schemars(with = "[f64; 2]")]
     pub from: Point2,
     /// End of the robot's centre.
+    #[schemars(with = "[f64; 2]")]
     pub to: Point2,
     /// The polygon's pose after the step when it is immobilized then
     /// (guaranteed), `None` when it is only caged.
     pub pose_after: Option<Pose2>,
+    /// Steps of one group move simultaneously (0-based, increasing).
+    pub group: usize,
+    /// Path-following plans: the advance along the path of this group
+    /// (thesis §6.3's δ, in the path's length); `None` for ch. 5 plans.
+    pub step_size: Option<Real>,
 }
 
 impl Step {
@@ -277,6 +291,8 @@ impl Capabilities {
                 from: q[mv.mover],
                 to: park,
                 pose_after: None,
+                group: 0,
+                step_size: None,
             },
             Step {
                 robot: mv.moving,
@@ -287,6 +303,8 @@ impl Capabilities {
                 from: q[mv.moving],
                 to: rotate_about(&q[mv.moving], &pivot, phi),
                 pose_after: None,
+                group: 0,
+                step_size: None,
             },
             Step {
                 robot: mv.mover,
@@ -294,6 +312,8 @@ impl Capabilities {
                 from: park,
                 to: rotate_about(&q[mv.mover], &pivot, phi),
                 pose_after: Some(after),
+                group: 0,
+                step_size: None,
             },
         ];
         (steps, after)
@@ -363,6 +383,8 @@ pub fn grasp_execution(a: &CageAnalysis, delta: Real) -> GraspExecution {
             from: place[0],
             to: q[0] - h,
             pose_after: Some(after),
+            group: 0,
+            step_size: None,
         },
     }
 }

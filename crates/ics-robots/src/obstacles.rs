@@ -124,6 +124,8 @@ mod tests {
             from: Point2::new(0.0, 0.0),
             to: rotate_about(&Point2::new(0.0, 0.0), &Point2::new(3.0, 0.0), 1.0),
             pose_after: None,
+            group: 0,
+            step_size: None,
         };
         assert!(scene.step_clear(&s, 1.0, 0.0));
         assert!(!scene.step_clear(&s, 2.6, 0.0));

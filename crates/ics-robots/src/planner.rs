@@ -370,6 +370,8 @@ pub fn plan(
         from: robots_start[0],
         to: q[0],
         pose_after: Some(start),
+        group: 0,
+        step_size: None,
     }];
     if !scene.obstacles.is_empty() {
         if !robots_start
@@ -515,6 +517,9 @@ pub fn plan(
             steps.extend(rot2.steps);
             waypoints.extend(rot2.poses);
         }
+    }
+    for (k, s) in steps.iter_mut().enumerate() {
+        s.group = k;
     }
     let final_pose = steps
         .iter()
