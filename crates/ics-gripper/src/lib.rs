@@ -25,7 +25,7 @@
 //! let params = GripperParams { grid: 4, heights: 6, ..GripperParams::default() };
 //! let out = enumerate_grasps(&part, &params, Pruning::Full, &|_| {}).unwrap();
 //! assert!(!out.grasps.is_empty());
-//! assert!(out.grasps.iter().all(|g| g.immobility_margin < 0.0));
+//! assert!(out.grasps.iter().all(|g| g.immobility_margin > 0.0));
 //! ```
 
 mod dominance;
@@ -37,16 +37,18 @@ mod grasp;
 mod ics;
 mod params;
 mod prune;
+mod report;
 mod sinusoid;
 mod verify;
 
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
-pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
+pub use enumerate::{enumerate_grasps, face_quadruples, for_each_grasp, GraspCounts, GraspSet};
 pub use error::GripperError;
 pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use params::{GripperParams, Pruning};
+pub use report::{GraspEntry, GraspIcsSummary, GraspReport};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};
