@@ -133,3 +133,25 @@ impl ObstacleSet {
         best
     }
 }
+
+/// The convex polygon offset outward by `d` with mitred corners: it
+/// contains every point within `d` of `poly`.
+pub fn offset_polygon(poly: &ConvexPolygon, d: Real) -> ConvexPolygon {
+    if d <= 0.0 {
+        return poly.clone();
+    }
+    let n = poly.len();
+    let mut v = Vec::with_capacity(n);
+    for k in 0..n {
+        let (n0, n1) = (poly.edge_normal((k + n - 1) % n), poly.edge_normal(k));
+        // Inward normals: the offset lines are n·p = n·vertex − d.
+        let p = poly.vertex(k);
+        let (b0, b1) = (n0.dot(&p.coords) - d, n1.dot(&p.coords) - d);
+        let det = n0.x * n1.y - n0.y * n1.x;
+        v.push(Point2::new(
+            (b0 * n1.y - b1 * n0.y) / det,
+            (n0.x * b1 - n1.x * b0) / det,
+        ));
+    }
+    ConvexPolygon::new(v, &ics_core::Tolerances::default()).unwrap_or_else(|_| poly.clone())
+}

@@ -28,9 +28,10 @@ pub mod motion;
 pub mod navigate;
 pub mod obstacles;
 pub mod planner;
+pub mod report;
 
 pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, CaptureTriangle};
 pub use error::RobotsError;
 pub use grasp::{immobilizing_grasp, Grasp};
 pub use motion::{Motion, Step};
-pub use planner::{plan, PlanOptions, RobotPlan};
+pub use planner::{plan, ObstaclePlanner, PlanOptions, RobotPlan};

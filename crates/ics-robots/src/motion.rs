@@ -22,7 +22,8 @@
 //! `(R(σφ) − I)(q_k − q_j)`, of length `2 L sin(φ/2)`, at angle φ/2 to the
 //! normal of `q_j q_k`.
 
-use crate::cage::{analyze_cage, free_triangle, CageAnalysis, CaptureTriangle};
+use crate::cage::{analyze_cage, CageAnalysis, CaptureTriangle};
+use crate::envelope::Envelope;
 use crate::error::RobotsError;
 use crate::grasp::{rotate, rotate_about, Grasp};
 use ics_core::math::Pose2;
@@ -117,9 +118,9 @@ pub struct Role {
     pub plan_delta: Real,
     /// The capture triangle at `plan_delta` (polygon frame).
     pub triangle: CaptureTriangle,
-    /// A bound on how far any point of the polygon can be from its
-    /// immobilized position while caged at `plan_delta` (sampled; with a
-    /// 10% allowance).
+    /// How far any point of the polygon can be from its immobilized
+    /// position while caged with this robot anywhere in `triangle` (exact,
+    /// from the envelope: [`cage_displacement`]).
     pub displacement: Real,
     /// Rotations: `[pivot (mover+1)%3, pivot (mover+2)%3] × [CCW, CW]`.
     pub rotations: [[RotationMove; 2]; 2],
@@ -177,31 +178,26 @@ fn best_park(tri: &CaptureTriangle, center: &Point2, sign: Real, samples: usize)
     best
 }
 
-/// Bound on the displacement of the polygon's points while caged with
-/// robot 0 of `a` at opening δ: samples the orientation range and the
-/// vertices of T(θ).
-fn cage_displacement(a: &CageAnalysis, delta: Real) -> Real {
+/// The exact largest distance of any polygon point from its immobilized
+/// position while robot 0 of `a` is anywhere in the capture triangle `tri`
+/// (the others immobilizing): robot 0 enters only its own constraint,
+/// linearly, so the union of the cages over `tri` is the union over its
+/// three vertices (the argument of Lemma 8), and each vertex's envelope
+/// reach is exact ([`Envelope::reach`]). Infinite when a vertex has no
+/// bounded cage.
+pub fn cage_displacement(a: &CageAnalysis, tri: &CaptureTriangle) -> Real {
     let g = &a.grasp;
-    let Some(r) = a.range_at(delta) else {
-        return Real::INFINITY;
-    };
-    let q = a.robots_at(delta);
-    let reach = g
-        .polygon
-        .vertices()
-        .iter()
-        .map(|v| v.coords.norm())
-        .fold(0.0, Real::max);
-    let t0 = g.pose.translation;
     let mut worst: Real = 0.0;
-    let n = 64;
-    for k in 0..=n {
-        let th = r[0] + (r[1] - r[0]) * k as Real / n as Real;
-        for t in free_triangle(&g.lines, &q, th).into_iter().flatten() {
-            worst = worst.max((t.coords - t0).norm() + (th - g.pose.theta).abs() * reach);
+    for v in tri.vertices {
+        let mut q = g.robots();
+        q[0] = v;
+        let env = Envelope::new(&g.polygon, &g.lines, &q);
+        match env.reach(&g.pose) {
+            Some(r) => worst = worst.max(r),
+            None => continue,
         }
     }
-    1.1 * worst
+    worst
 }
 
 /// The capabilities of `grasp` (any pose; it is moved to the identity):
@@ -247,7 +243,7 @@ pub fn capabilities(grasp: &Grasp, safety: Real) -> Result<Capabilities, RobotsE
                 };
             }
         }
-        let displacement = cage_displacement(&a, plan_delta);
+        let displacement = cage_displacement(&a, &tri);
         roles.push(Role {
             mover: m,
             analysis: a,

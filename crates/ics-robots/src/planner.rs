@@ -2,8 +2,11 @@
 //! orientation, then translate; among obstacles, a potential-field planner
 //! chains collision-checked local plans.
 
+use crate::clearance::ObstacleSet;
+use crate::envelope::Envelope;
 use crate::error::RobotsError;
-use crate::grasp::{immobilizable_triples, immobilizing_grasp, rotate, Grasp};
+use crate::global::{global_path, GlobalOptions};
+use crate::grasp::{immobilizable_triples, immobilizing_grasp, rotate, rotate_about, Grasp};
 use crate::motion::{capabilities, Capabilities, Motion, Step};
 use crate::obstacles::Scene;
 use ics_core::geometry::ConvexPolygon;
@@ -23,11 +26,49 @@ pub struct PlanOptions {
     pub angle_fraction: Real,
     /// Obstacles (empty: plain rotate-then-translate).
     pub obstacles: Vec<ConvexPolygon>,
-    /// Clearance kept from obstacles, beyond the robot radius and the cage
-    /// displacement bound.
-    pub clearance: Real,
+    /// Clearance kept from obstacles by the robots and by every caged pose
+    /// of the polygon; `None`: 1% of the polygon's diameter.
+    pub clearance: Option<Real>,
+    /// How to move among obstacles.
+    pub obstacle_planner: ObstaclePlanner,
     /// Potential-field iterations before giving up.
     pub max_iterations: usize,
+    /// The global path (thesis §6.4) for [`ObstaclePlanner::Global`].
+    pub global: GlobalOptions,
+    /// ε of the global path, as a fraction of the polygon's diameter.
+    pub epsilon: Real,
+}
+
+/// How `plan` moves among obstacles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ObstaclePlanner {
+    /// Follow the global path of §6.4 (the same as `navigate`) with the
+    /// rotations and translations of §5.4.
+    #[default]
+    Global,
+    /// The potential field of §5.5.
+    PotentialField,
+}
+
+impl std::str::FromStr for ObstaclePlanner {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "global" => Ok(ObstaclePlanner::Global),
+            "potential" | "potential-field" => Ok(ObstaclePlanner::PotentialField),
+            _ => Err(format!("unknown planner '{s}' (global or potential)")),
+        }
+    }
+}
+
+impl std::fmt::Display for ObstaclePlanner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ObstaclePlanner::Global => "global",
+            ObstaclePlanner::PotentialField => "potential",
+        })
+    }
 }
 
 impl Default for PlanOptions {
@@ -37,8 +78,11 @@ impl Default for PlanOptions {
             safety: 0.8,
             angle_fraction: 0.9,
             obstacles: Vec::new(),
-            clearance: 1.0,
+            clearance: None,
+            obstacle_planner: ObstaclePlanner::default(),
             max_iterations: 600,
+            global: GlobalOptions::default(),
+            epsilon: 0.02,
         }
     }
 }
@@ -61,6 +105,8 @@ pub struct RobotPlan {
     pub final_pose: Pose2,
     /// Potential-field iterations used (0 without obstacles).
     pub iterations: usize,
+    /// The global path followed among obstacles (empty otherwise).
+    pub path: Vec<Pose2>,
 }
 
 /// A plan's net effect: the pose after its steps and the steps.
@@ -232,47 +278,172 @@ fn choose_capabilities(
     })
 }
 
+/// The obstacle tests of a plan: robot sweeps (with the clearance) and
+/// the envelope of every caged configuration against the obstacles grown
+/// by the clearance.
+struct Checker {
+    scene: Scene,
+    grown: ObstacleSet,
+    clearance: Real,
+}
+
+/// A triangle containing the arc of `a` about `c` by `phi` (|φ| < π/2):
+/// the chord's ends and the meeting point of the end tangents.
+fn arc_cover(a: &Point2, c: &Point2, phi: Real) -> [Point2; 3] {
+    let b = rotate_about(a, c, phi);
+    let mid = rotate_about(a, c, 0.5 * phi);
+    let apex = c + (mid - c) / (0.5 * phi).cos();
+    [*a, b, apex]
+}
+
+impl Checker {
+    fn envelope_clear(&self, caps: &Capabilities, robots: &[Point2; 3]) -> bool {
+        let g = &caps.grasp;
+        let env = Envelope::new(&g.polygon, &g.lines, robots);
+        self.grown.envelope_clear(&env)
+    }
+    fn body_clear(&self, caps: &Capabilities, pose: &Pose2) -> bool {
+        self.scene.footprint_clear(&caps.grasp.polygon, pose, 0.0, self.clearance)
+    }
+}
+
 /// Whether every step of a local plan starting immobilized at `pose`
-/// keeps the robots, their sweeps and the caged polygon clear.
-fn local_clear(
-    scene: &Scene,
-    caps: &Capabilities,
-    pose: &Pose2,
-    steps: &[Step],
-    opts: &PlanOptions,
-) -> bool {
+/// keeps the robots, their sweeps and every caged pose of the polygon
+/// clear. Each rotation is [park, arc, return] with one robot parked: the
+/// cage configurations of a line motion are covered by its two ends, those
+/// of an arc by the corners of small triangles containing it (robot i
+/// enters only its own constraint, linearly: the argument of Lemma 8), and
+/// each corner's envelope is tested exactly (§6.4).
+fn local_clear(chk: &Checker, caps: &Capabilities, pose: &Pose2, steps: &[Step]) -> bool {
     let r = caps.grasp.robot_radius;
-    let poly = &caps.grasp.polygon;
     let mut p = *pose;
     for chunk in steps.chunks(3) {
-        // chunk = [park, arc, return] of one rotation with robot chunk[0].robot parked.
-        let rho = caps.roles[chunk[0].robot].displacement;
         for s in chunk {
-            if !scene.step_clear(s, r, opts.clearance) {
+            if !chk.scene.step_clear(s, r, chk.clearance) {
                 return false;
             }
         }
-        if let Motion::Arc { center, angle } = chunk[1].motion {
-            let reach = poly
-                .vertices()
-                .iter()
-                .map(|v| (p.apply(v) - center).norm())
-                .fold(0.0, Real::max)
-                + rho;
-            let n =
-                ((angle.abs() * reach / opts.clearance.max(1e-9)).ceil() as usize).clamp(1, 5000);
-            let ds = angle / n as Real;
-            let extra = reach * ds.abs();
-            for k in 0..=n {
-                let q = p.rotated_about(&center, ds * k as Real);
-                if !scene.footprint_clear(poly, &q, rho + extra, opts.clearance) {
-                    return false;
+        let q = caps.robots_at(&p);
+        let (park, arc, ret) = (&chunk[0], &chunk[1], &chunk[2]);
+        let m = park.robot;
+        let mut parked = q;
+        parked[m] = park.to;
+        if !chk.envelope_clear(caps, &parked) {
+            return false;
+        }
+        if let Motion::Arc { center, angle } = arc.motion {
+            let n = (angle.abs() / 0.1).ceil().max(1.0) as usize;
+            let k = arc.robot;
+            for i in 0..n {
+                let a = rotate_about(&arc.from, &center, angle * i as Real / n as Real);
+                for c in arc_cover(&a, &center, angle / n as Real) {
+                    let mut qq = parked;
+                    qq[k] = c;
+                    if !chk.envelope_clear(caps, &qq) {
+                        return false;
+                    }
                 }
+            }
+            let mut back = parked;
+            back[k] = arc.to;
+            if !chk.envelope_clear(caps, &back) {
+                return false;
             }
             p = p.rotated_about(&center, angle);
         }
+        let _ = ret;
+        if !chk.body_clear(caps, &p) {
+            return false;
+        }
     }
     true
+}
+
+/// Follow the global path with rotations and translations (§5.4), each
+/// chunk checked by [`local_clear`]. A chunk that collides is retried with
+/// smaller capture openings (`levels`: the same grasp, so every level
+/// starts and ends at the same immobilized poses), then halved.
+fn follow_global(
+    chk: &Checker,
+    levels: &[Capabilities],
+    path: &[Pose2],
+    frac: Real,
+) -> Result<(Vec<Step>, Pose2), RobotsError> {
+    let caps = &levels[0];
+    let mut steps = Vec::new();
+    let mut cur = path[0];
+    // Chunk limits: the smallest rotation and translation capabilities.
+    let rot_cap = caps
+        .roles
+        .iter()
+        .flat_map(|r| {
+            [
+                r.rotations[0][0].max_angle,
+                r.rotations[0][1].max_angle,
+                r.rotations[1][0].max_angle,
+                r.rotations[1][1].max_angle,
+            ]
+        })
+        .fold(Real::INFINITY, Real::min)
+        * frac;
+    let q0 = caps.robots_at(&Pose2::identity());
+    let tr_cap = (0..3)
+        .map(|m| {
+            let l = (q0[(m + 2) % 3] - q0[(m + 1) % 3]).norm();
+            2.0 * l
+                * (0.5 * frac * caps.family_limit(m, true).min(caps.family_limit(m, false))).sin()
+        })
+        .fold(Real::INFINITY, Real::min);
+    for w in path.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let pieces = ((b.theta - a.theta).abs() / rot_cap)
+            .max((b.translation - a.translation).norm() / tr_cap)
+            .ceil()
+            .max(1.0) as usize;
+        let mut u = 0.0;
+        let mut du = 1.0 / pieces as Real;
+        while u < 1.0 - 1e-12 {
+            let v = (u + du).min(1.0);
+            let target = Pose2 {
+                theta: a.theta + (b.theta - a.theta) * v,
+                translation: a.translation + (b.translation - a.translation) * v,
+            };
+            let mut done = false;
+            for lc in levels {
+                let rot = rotation_plan(lc, &cur, target.theta - cur.theta, frac);
+                if !local_clear(chk, lc, &cur, &rot.steps) {
+                    continue;
+                }
+                let rest = target.translation - rot.end.translation;
+                let Ok(tr) = translation_plan(lc, &rot.end, &rest, frac) else {
+                    continue;
+                };
+                if local_clear(chk, lc, &rot.end, &tr.steps) {
+                    steps.extend(rot.steps);
+                    steps.extend(tr.steps);
+                    cur = Pose2 {
+                        theta: rot.end.theta,
+                        translation: target.translation,
+                    };
+                    done = true;
+                    break;
+                }
+            }
+            if done {
+                u = v;
+                du = (du * 2.0).min(1.0 / pieces as Real);
+            } else {
+                du *= 0.5;
+                if du < 1e-4 / pieces as Real {
+                    return Err(RobotsError::NoPlan(format!(
+                        "the ch. 5 motions cannot follow the global path near ({:.3}, {:.3}, {:.3}) without touching an obstacle",
+                        cur.translation.x, cur.translation.y, cur.theta
+                    )));
+                }
+            }
+        }
+    }
+    Ok((steps, cur))
 }
 
 fn potential_direction(
@@ -364,6 +535,23 @@ pub fn plan(
     let scene = Scene {
         obstacles: opts.obstacles.clone(),
     };
+    let clearance = opts.clearance.unwrap_or(0.01 * polygon.diameter());
+    if !(clearance.is_finite() && clearance >= 0.0) {
+        return Err(RobotsError::InvalidParameter(
+            "clearance must be finite and non-negative".into(),
+        ));
+    }
+    let chk = Checker {
+        grown: ObstacleSet::new(
+            opts.obstacles
+                .iter()
+                .map(|o| crate::clearance::offset_polygon(o, clearance))
+                .collect(),
+        ),
+        scene,
+        clearance,
+    };
+    let scene = &chk.scene;
     let mut steps = vec![Step {
         robot: 0,
         motion: Motion::Line,
@@ -376,25 +564,26 @@ pub fn plan(
     if !scene.obstacles.is_empty() {
         if !robots_start
             .iter()
-            .all(|c| scene.disc_clear(c, radius, opts.clearance))
-            || !scene.footprint_clear(polygon, &start, role0.displacement, opts.clearance)
-            || !scene.step_clear(&steps[0], radius, opts.clearance)
+            .all(|c| scene.disc_clear(c, radius, clearance))
+            || !chk.envelope_clear(&caps, &robots_start)
+            || !scene.step_clear(&steps[0], radius, clearance)
         {
             return Err(RobotsError::NoPlan(
-                "the start cage collides with an obstacle".into(),
+                "the start cage (robot 0 opened by its planning opening) lets the polygon touch an obstacle".into(),
             ));
         }
         if !caps
             .robots_at(&goal)
             .iter()
-            .all(|c| scene.disc_clear(c, radius, opts.clearance))
-            || !scene.footprint_clear(polygon, &goal, 0.0, opts.clearance)
+            .all(|c| scene.disc_clear(c, radius, clearance))
+            || !scene.footprint_clear(polygon, &goal, 0.0, clearance)
         {
             return Err(RobotsError::NoPlan(
                 "the goal grasp collides with an obstacle".into(),
             ));
         }
     }
+    let mut path = Vec::new();
     let mut waypoints = vec![start];
     let dtheta = wrap_angle(goal.theta - start.theta);
     let frac = opts.angle_fraction;
@@ -411,11 +600,25 @@ pub fn plan(
         )?;
         steps.extend(tr.steps);
         waypoints.extend(tr.poses);
+    } else if opts.obstacle_planner == ObstaclePlanner::Global {
+        let grow = 2.0 * radius + opts.epsilon * polygon.diameter();
+        let set = ObstacleSet::new(opts.obstacles.clone());
+        let bounds = crate::navigate::sampling_bounds(polygon, grow, &set, &start, &goal);
+        path = global_path(polygon, grow, &set, &start, &goal, bounds, &opts.global)?;
+        let mut levels = vec![caps.clone()];
+        for k in 1..5 {
+            let safety = opts.safety / (1 << (2 * k)) as Real;
+            if let Ok(c) = capabilities(&grasp, safety) {
+                levels.push(c);
+            }
+        }
+        let (s, _) = follow_global(&chk, &levels, &path, frac)?;
+        steps.extend(s);
     } else {
         // Rotate at the start if clear; otherwise plan to a pre-goal pose
         // from which the same rotation lands on the goal.
         let rot = rotation_plan(&caps, &start, dtheta, frac);
-        let rotate_first = local_clear(&scene, &caps, &start, &rot.steps, opts);
+        let rotate_first = local_clear(&chk, &caps, &start, &rot.steps);
         let mut cur = start;
         let mut target = goal.translation;
         let mut tail = None;
@@ -439,7 +642,7 @@ pub fn plan(
                 translation: pre_t,
             };
             let rot2 = rotation_plan(&caps, &pre_exact, dtheta, frac);
-            if !local_clear(&scene, &caps, &pre_exact, &rot2.steps, opts) {
+            if !local_clear(&chk, &caps, &pre_exact, &rot2.steps) {
                 return Err(RobotsError::NoPlan(
                     "rotating to the goal orientation collides both at the start and at the goal"
                         .into(),
@@ -472,14 +675,14 @@ pub fn plan(
             let rem = target - cur.translation;
             if rem.norm() <= step_len {
                 if let Ok(tr) = translation_plan(&caps, &cur, &rem, frac) {
-                    if local_clear(&scene, &caps, &cur, &tr.steps, opts) {
+                    if local_clear(&chk, &caps, &cur, &tr.steps) {
                         steps.extend(tr.steps);
                         waypoints.extend(tr.poses);
                         break;
                     }
                 }
             }
-            let f = potential_direction(&scene, polygon, &cur, &target, influence);
+            let f = potential_direction(scene, polygon, &cur, &target, influence);
             let base = if f.norm() > 0.0 {
                 f / f.norm()
             } else {
@@ -499,7 +702,7 @@ pub fn plan(
                 let Ok(tr) = translation_plan(&caps, &cur, &d, frac) else {
                     continue;
                 };
-                if local_clear(&scene, &caps, &cur, &tr.steps, opts) {
+                if local_clear(&chk, &caps, &cur, &tr.steps) {
                     steps.extend(tr.steps);
                     waypoints.extend(tr.poses);
                     cur = tr.end;
@@ -536,5 +739,6 @@ pub fn plan(
         waypoints,
         final_pose,
         iterations,
+        path,
     })
 }
