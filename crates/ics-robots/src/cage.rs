@@ -623,6 +623,42 @@ pub fn analyze_cage_with(
     })
 }
 
+/// The cage analysis of `edges` of `polygon` with robots of radius
+/// `radius`, computed in the polygon's own frame (issue 9: a far pose such
+/// as `x = 1e300` must not cost accuracy): the analysis is equivariant
+/// under rigid motions, so it is done at the identity and the caller maps
+/// its points and angles with `pose` ([`crate::report::GraspReport::new`]
+/// does). `direction` is robot 0's opening direction in the world (default:
+/// the outward normal of its edge).
+///
+/// ```
+/// use ics_core::shapes::equilateral_triangle;
+/// use ics_core::math::Pose2;
+/// use ics_robots::cage::analyze_local;
+/// let tri = equilateral_triangle(125.0);
+/// let far = analyze_local(&tri, 31.0, [0, 1, 2], &Pose2::new(1e300, 0.0, 0.0), None).unwrap();
+/// let near = analyze_local(&tri, 31.0, [0, 1, 2], &Pose2::identity(), None).unwrap();
+/// assert!((far.delta_star - 42.8073991674).abs() < 1e-6);
+/// assert_eq!(far.delta_star, near.delta_star);
+/// ```
+pub fn analyze_local(
+    polygon: &ics_core::geometry::ConvexPolygon,
+    radius: Real,
+    edges: [usize; 3],
+    pose: &Pose2,
+    direction: Option<Vector2>,
+) -> Result<CageAnalysis, RobotsError> {
+    if !(pose.theta.is_finite() && pose.translation.iter().all(|v| v.is_finite())) {
+        return Err(RobotsError::InvalidParameter("pose must be finite".into()));
+    }
+    let g = crate::grasp::immobilizing_grasp(polygon, radius, edges, Pose2::identity())?;
+    let dir = match direction {
+        Some(d) => rotate(&d, -pose.theta),
+        None => -g.world_normal(0),
+    };
+    analyze_cage(&g, dir)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

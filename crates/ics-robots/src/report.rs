@@ -111,21 +111,30 @@ pub struct GraspReport {
 }
 
 impl GraspReport {
-    /// The report of a cage analysis.
-    pub fn new(name: &str, a: &CageAnalysis, seconds: Real) -> GraspReport {
+    /// The report of a cage analysis done in the polygon frame (`a` at the
+    /// identity pose, [`crate::cage::analyze_local`]), placed at `pose`.
+    pub fn new(name: &str, a: &CageAnalysis, pose: &Pose2, seconds: Real) -> GraspReport {
         let g = &a.grasp;
         let ex = grasp_execution(a, a.delta_star);
+        let at = |p: &Point2| pose.apply(p);
+        let pl = |p: &[Point2; 3]| pts(&p.map(|q| pose.apply(&q)));
+        let th = pose.theta;
+        let mut push = ex.push;
+        push.from = at(&push.from);
+        push.to = at(&push.to);
+        push.pose_after = push.pose_after.map(|p| pose.compose(&p));
+        let dir = pose.apply_vector(&a.direction);
         GraspReport {
             part: PartReport::polygon(name, &g.polygon),
             robots: RobotsParams {
                 robot_radius: g.robot_radius,
             },
             edges: g.edges,
-            immobilizing: pts(&g.robots()),
+            immobilizing: pl(&g.robots()),
             equilibrium_weights: g.weights,
-            concurrency_point: pt(&g.pose.apply(&g.concurrency)),
-            pose: g.pose,
-            direction: [a.direction.x, a.direction.y],
+            concurrency_point: pt(&at(&g.concurrency)),
+            pose: *pose,
+            direction: [dir.x, dir.y],
             delta_star: a.delta_star,
             critical: CriticalReport {
                 robot: a.critical.robot,
@@ -136,15 +145,15 @@ impl GraspReport {
                 } else {
                     CriticalKind::ContactCurveCrossing
                 },
-                theta: a.critical.theta,
+                theta: a.critical.theta + th,
             },
-            theta_range: a.theta_range,
+            theta_range: [a.theta_range[0] + th, a.theta_range[1] + th],
             capture_delta: a.capture_delta,
-            capture_triangle: pts(&a.capture.vertices),
+            capture_triangle: pl(&a.capture.vertices),
             capture_gamma: a.capture.gamma,
             execution: ExecutionReport {
-                place: pts(&ex.place),
-                push: ex.push,
+                place: pl(&ex.place),
+                push,
             },
             counts: GraspCounts {
                 critical_curves: a.curves.len(),

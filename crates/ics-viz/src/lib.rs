@@ -18,6 +18,7 @@ pub mod fixture;
 pub mod gripper;
 mod plot;
 pub mod robots;
+pub mod robots_ch6;
 mod solid;
 mod svg;
 

@@ -1,6 +1,5 @@
 //! Demo section: three disc robots (ch. 5).
 
-use crate::cmd::robots::{analyze, grasp_json, plan_json};
 use crate::report::{figure, table, Report, Section};
 use ics_core::math::Pose2;
 use ics_robots::flood::{flood_fill, FloodMode, FloodParams, FloodResult, Geometry};
@@ -14,8 +13,12 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     let (name, tri) = ics_io::load_polygon("triangle")?;
     let radius = 31.0;
     let mut html = String::from("<p>Three disc robots cage and manipulate a polygon (chapter 5), here the thesis's experiment: an equilateral triangle with 125 cm sides and robots of 62 cm diameter. The polygon is grown by the robot radius and the robots become points. <code>ics robots grasp</code> computes the immobilizing placement on three edges (concurrent normals), the contact curve (5.3), the maximum opening δ* of robot 0 from the critical curves (5.6) in closed form, the orientation range at δ* and the capture triangle I of Lemma 1 (§5.3); <code>ics robots plan</code> rotates by arcs and translates by pairs of opposite rotations (§5.4), around obstacles by a potential field (§5.5).</p>\n");
-    let a = analyze(&tri, radius, [0, 1, 2], Pose2::identity(), None)?;
-    r.write_json("robots/triangle-grasp.json", &grasp_json(&name, &a))?;
+    let a = ics_robots::cage::analyze_local(&tri, radius, [0, 1, 2], &Pose2::identity(), None)?;
+    r.write_doc(
+        "robots/triangle-grasp.json",
+        "robots grasp",
+        &ics_robots::report::GraspReport::new(&name, &a, &Pose2::identity(), 0.0),
+    )?;
     r.write(
         "robots/triangle-grasp.svg",
         &ics_viz::robots::grasp_svg(&a, "triangle, robots of radius 31"),
@@ -227,7 +230,11 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         "robots/plan.svg",
         &ics_viz::robots::plan_svg(&free, &[], "start (0, 0, 0) to goal (300, 100, 1 rad)"),
     )?;
-    r.write_json("robots/plan.json", &plan_json(&name, &free, 0, free_secs))?;
+    r.write_doc(
+        "robots/plan.json",
+        "robots plan",
+        &ics_robots::report::PlanReport::new(&name, &free, 0, free_secs),
+    )?;
     let obstacles = ics_io::parse_obstacles(OBSTACLES, "data/parts/obstacles.json")?;
     let ogoal = Pose2::new(650.0, 120.0, 1.0);
     let oopts = PlanOptions {
@@ -239,16 +246,17 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     let osecs = t.elapsed().as_secs_f64();
     r.write(
         "robots/obstacles.svg",
-        &ics_viz::robots::plan_svg(&op, &obstacles, "among obstacles (potential field)"),
+        &ics_viz::robots::plan_svg(&op, &obstacles, "among obstacles (global path of §6.4)"),
     )?;
-    r.write_json(
+    r.write_doc(
         "robots/obstacles-plan.json",
-        &plan_json(&name, &op, obstacles.len(), osecs),
+        "robots plan",
+        &ics_robots::report::PlanReport::new(&name, &op, obstacles.len(), osecs),
     )?;
     html.push_str("<h3>Plans</h3>\n");
-    html.push_str(&format!("<p>Rotate, then translate: {} steps from (0, 0, 0) to (300, 100, 1 rad) in {:.3} s, ending at ({:.9}, {:.9}, {:.9}) (<a href=\"robots/plan.json\">plan.json</a>). Among the two obstacles of <code>data/parts/obstacles.json</code>: {} steps in {:.3} s ({} potential-field iterations), every local plan checked for robot sweeps and for the triangle dilated by how far it can move in its cage (<a href=\"robots/obstacles-plan.json\">obstacles-plan.json</a>). The thesis's experiment plan had 85 steps; ours uses smaller rotations (90% of the largest arc in I at 80% of the capture opening), so it has more.</p>\n",
+    html.push_str(&format!("<p>Rotate, then translate: {} steps from (0, 0, 0) to (300, 100, 1 rad) in {:.3} s, ending at ({:.9}, {:.9}, {:.9}) (<a href=\"robots/plan.json\">plan.json</a>). Among the two obstacles of <code>data/parts/obstacles.json</code>: {} steps in {:.3} s along a global path of {} poses (the same as <code>ics robots navigate</code>), every local plan checked for robot sweeps and for the envelope of every caged configuration (§6.4) (<a href=\"robots/obstacles-plan.json\">obstacles-plan.json</a>). The thesis's experiment plan had 85 steps; ours uses smaller rotations (90% of the largest arc in I at 80% of the capture opening), so it has more.</p>\n",
         free.steps.len(), free_secs, free.final_pose.translation.x, free.final_pose.translation.y, free.final_pose.theta,
-        op.steps.len(), osecs, op.iterations));
+        op.steps.len(), osecs, op.path.len()));
     html.push_str(&figure("robots/plan.svg", "start (blue) to goal (green): every immobilized pose, the robots' lines and arcs (Fig. 5.12)"));
     html.push_str(&figure(
         "robots/obstacles.svg",
