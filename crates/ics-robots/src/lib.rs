@@ -29,6 +29,7 @@ pub mod navigate;
 pub mod obstacles;
 pub mod planner;
 pub mod report;
+pub mod scenes;
 
 pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, CaptureTriangle};
 pub use error::RobotsError;

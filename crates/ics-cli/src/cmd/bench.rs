@@ -16,6 +16,8 @@ pub enum BenchCommand {
     Fixture(super::bench_fixture::FixtureBench),
     /// §3.4.3: the eigen pose solver against homotopy continuation (and PHCpack with --phc)
     Pose(super::bench_fixture::PoseBench),
+    /// Ch. 6: MICaD time per edge triple, navigation of the demo scene and of the same scene with 1,000 obstacle edges
+    Robots(super::bench_robots::RobotsBench),
 }
 
 /// Arguments of `ics bench manipulate`.
@@ -55,6 +57,7 @@ pub fn run(c: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Manipulate(a) => manipulate(a),
         BenchCommand::Fixture(a) => super::bench_fixture::fixture(a),
         BenchCommand::Pose(a) => super::bench_fixture::pose(a),
+        BenchCommand::Robots(a) => super::bench_robots::robots(a),
     }
 }
 
