@@ -104,7 +104,9 @@ fn motion_free(body: &Body, obs: &ObstacleSet, a: &Pose2, b: &Pose2, min_gap: Re
     let dth = wrap_angle(b.theta - a.theta).abs();
     // Largest displacement of a body point over the whole motion.
     let total = dt + dth * body.radius;
-    let cutoff = total.max(min_gap) + min_gap;
+    // Distances beyond a fraction of the body's size are not needed to
+    // advance: keep the R-tree queries local.
+    let cutoff = total.min(0.5 * body.radius).max(min_gap) + min_gap;
     let mut u = 0.0;
     loop {
         let p = interp(a, b, u);
@@ -203,45 +205,38 @@ pub fn global_path(
     let mut path = if motion_free(&body, obstacles, start, goal, gap) {
         vec![*start, *goal]
     } else {
+        // Sample a box around start and goal first, doubling it up to
+        // `bounds` when a round finds nothing: the search stays local when
+        // a local path exists, and covers everything otherwise.
+        let span = (goal.translation - start.translation).norm();
+        let mut pad = (0.5 * span).max(4.0 * radius);
+        let lo0 = Vector2::new(start.x().min(goal.x()), start.y().min(goal.y()));
+        let hi0 = Vector2::new(start.x().max(goal.x()), start.y().max(goal.y()));
         let mut ta = Tree { nodes: vec![*start], parent: vec![0] };
         let mut tb = Tree { nodes: vec![*goal], parent: vec![0] };
         let mut a_is_start = true;
-        let mut found = None;
-        for _ in 0..opts.max_samples {
-            let q = Pose2 {
-                theta: rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
-                translation: Vector2::new(
-                    rng.uniform(bounds[0].x, bounds[1].x),
-                    rng.uniform(bounds[0].y, bounds[1].y),
-                ),
-            };
-            if let Ext::Advanced(k) | Ext::Reached(k) = extend(&mut ta, &q, &body, obstacles, step, gap) {
-                let target = ta.nodes[k];
-                // CONNECT: extend tb toward the new node until trapped.
-                loop {
-                    match extend(&mut tb, &target, &body, obstacles, step, gap) {
-                        Ext::Trapped => break,
-                        Ext::Advanced(_) => continue,
-                        Ext::Reached(j) => {
-                            found = Some((k, j));
-                            break;
-                        }
-                    }
+        let mut used = 0usize;
+        loop {
+            let lo = Vector2::new((lo0.x - pad).max(bounds[0].x), (lo0.y - pad).max(bounds[0].y));
+            let hi = Vector2::new((hi0.x + pad).min(bounds[1].x), (hi0.y + pad).min(bounds[1].y));
+            let full = lo.x <= bounds[0].x && lo.y <= bounds[0].y && hi.x >= bounds[1].x && hi.y >= bounds[1].y;
+            let budget = if full { opts.max_samples - used } else { (opts.max_samples / 4).min(opts.max_samples - used) };
+            for _ in 0..budget {
+                used += 1;
+                let q = Pose2 {
+                    theta: rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
+                    translation: Vector2::new(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)),
+                };
+                if let Some(p) = rrt_connect_step(&mut ta, &mut tb, &q, &body, obstacles, step, gap, a_is_start) {
+                    return finish(p, &body, obstacles, gap, opts, &mut rng, goal);
                 }
+                std::mem::swap(&mut ta, &mut tb);
+                a_is_start = !a_is_start;
             }
-            if let Some((k, j)) = found {
-                let mut pa = ta.path_to_root(k);
-                pa.reverse();
-                let pb = tb.path_to_root(j);
-                let mut p = pa;
-                p.extend(pb.into_iter().skip(1));
-                if !a_is_start {
-                    p.reverse();
-                }
-                return finish(p, &body, obstacles, gap, opts, &mut rng, goal);
+            if full || used >= opts.max_samples {
+                break;
             }
-            std::mem::swap(&mut ta, &mut tb);
-            a_is_start = !a_is_start;
+            pad *= 2.0;
         }
         return Err(RobotsError::NoPlan(format!(
             "RRT-Connect found no path for the grown polygon in {} samples",
@@ -250,6 +245,41 @@ pub fn global_path(
     };
     unwrap_theta(&mut path);
     Ok(path)
+}
+
+/// One iteration of RRT-Connect: extend `ta` toward `q`, then connect `tb`
+/// to the new node. Returns the start-to-goal path when the trees meet.
+fn rrt_connect_step(
+    ta: &mut Tree,
+    tb: &mut Tree,
+    q: &Pose2,
+    body: &Body,
+    obstacles: &ObstacleSet,
+    step: Real,
+    gap: Real,
+    a_is_start: bool,
+) -> Option<Vec<Pose2>> {
+    let (Ext::Advanced(k) | Ext::Reached(k)) = extend(ta, q, body, obstacles, step, gap) else {
+        return None;
+    };
+    let target = ta.nodes[k];
+    loop {
+        match extend(tb, &target, body, obstacles, step, gap) {
+            Ext::Trapped => return None,
+            Ext::Advanced(_) => continue,
+            Ext::Reached(j) => {
+                let mut pa = ta.path_to_root(k);
+                pa.reverse();
+                let pb = tb.path_to_root(j);
+                let mut p = pa;
+                p.extend(pb.into_iter().skip(1));
+                if !a_is_start {
+                    p.reverse();
+                }
+                return Some(p);
+            }
+        }
+    }
 }
 
 fn finish(

@@ -80,6 +80,8 @@ pub struct Navigation {
     pub stats: ClearStats,
     /// The growth of the polygon for the global path (2r + ε).
     pub grown_by: Real,
+    /// Seconds spent in the global planner and in following the path.
+    pub seconds: [Real; 2],
 }
 
 /// CLEAR (§6.4) for one proposed step.
@@ -166,7 +168,9 @@ pub fn navigate(
     };
     let grow = 2.0 * radius + opts.epsilon * polygon.diameter();
     let bounds = sampling_bounds(polygon, grow, obstacles, &start, &goal);
+    let t0 = std::time::Instant::now();
     let path = global_path(polygon, grow, obstacles, &start, &goal, bounds, &opts.global)?;
+    let t1 = t0.elapsed().as_secs_f64();
     let pp = PosePath::new(path.clone(), polygon.vertices().iter().map(|v| v.coords.norm()).fold(0.0, Real::max))?;
     let mut stats = ClearStats::default();
     let following = follow(&m, &pp, &opts.follow, &mut |p| clear_step(&m, obstacles, p, &mut stats))?;
@@ -176,5 +180,6 @@ pub fn navigate(
         following,
         stats,
         grown_by: grow,
+        seconds: [t1, t0.elapsed().as_secs_f64() - t1],
     })
 }

@@ -33,16 +33,17 @@ pub fn demo() -> (Vec<ConvexPolygon>, Pose2, Pose2) {
     )
 }
 
-/// The demo scene plus small squares (side 12) in two bands above and
+/// The demo scene plus small squares (side 12) in two bands well above and
 /// below it, up to `edges` obstacle edges in all (seeded placement): the
-/// same free space near the path, many more edges to filter.
+/// same free space near the path, many more edges for the R-tree to
+/// filter out.
 pub fn cluttered(edges: usize, seed: u64) -> Vec<ConvexPolygon> {
     let (mut obs, _, _) = demo();
     let mut rng = SplitMix64::new(seed);
     let mut k = 0usize;
     while obs.iter().map(|o| o.len()).sum::<usize>() + 4 <= edges {
-        let band = if k % 2 == 0 { (420.0, 700.0) } else { (-520.0, -240.0) };
-        let x = rng.uniform(-250.0, 900.0);
+        let band = if k % 2 == 0 { (600.0, 900.0) } else { (-800.0, -500.0) };
+        let x = rng.uniform(-300.0, 950.0);
         let y = rng.uniform(band.0, band.1);
         obs.push(rect(x, y, x + 12.0, y + 12.0));
         k += 1;

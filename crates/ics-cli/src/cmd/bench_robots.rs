@@ -70,8 +70,8 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
     let tri = ics_core::shapes::equilateral_triangle(125.0);
     let (demo, start, goal) = scenes::demo();
     let clutter = scenes::cluttered(a.edges, 7);
-    outln!("| scene | obstacle edges | path poses | groups | halvings | time (ms) | ratio to the demo |")?;
-    outln!("|---|---|---|---|---|---|---|")?;
+    outln!("| scene | obstacle edges | path poses | groups | halvings | global path (ms) | following (ms) | time (ms) | ratio to the demo |")?;
+    outln!("|---|---|---|---|---|---|---|---|---|")?;
     let mut base = 0.0;
     for (label, obs) in [("demo (data/parts/obstacles.json)", demo), ("demo + clutter", clutter)] {
         let set = ObstacleSet::new(obs);
@@ -90,11 +90,13 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
             base = t;
         }
         outln!(
-            "| {label} | {} | {} | {} | {} | {:.1} | {:.2} |",
+            "| {label} | {} | {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2} |",
             set.edge_count(),
             nav.path.len(),
             nav.following.advances.len(),
             nav.following.halvings,
+            1e3 * nav.seconds[0],
+            1e3 * nav.seconds[1],
             1e3 * t,
             t / base
         )?;
