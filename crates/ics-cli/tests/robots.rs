@@ -40,10 +40,16 @@ fn validate<T: schemars::JsonSchema>(doc: &serde_json::Value) {
     let schema = serde_json::to_value(schemars::schema_for!(T)).unwrap();
     let mut body = doc.clone();
     let obj = body.as_object_mut().unwrap();
-    assert_eq!(obj.remove("schema_version").and_then(|v| v.as_u64()), Some(1));
+    assert_eq!(
+        obj.remove("schema_version").and_then(|v| v.as_u64()),
+        Some(1)
+    );
     assert!(obj.remove("command").is_some());
     let v = jsonschema::validator_for(&schema).expect("a valid schema");
-    let errors: Vec<String> = v.iter_errors(&body).map(|e| format!("{e} at {}", e.instance_path())).collect();
+    let errors: Vec<String> = v
+        .iter_errors(&body)
+        .map(|e| format!("{e} at {}", e.instance_path()))
+        .collect();
     assert!(errors.is_empty(), "{errors:?}");
 }
 
@@ -201,7 +207,16 @@ fn robots_reject_bad_input() {
     let file = dir.join("a-file");
     std::fs::write(&file, "keep").unwrap();
     let o = ics(&[
-        "robots", "plan", "triangle", "--robot-radius", "31", "--start", "0,0,0", "--goal", "10,0,0", "--svg",
+        "robots",
+        "plan",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "10,0,0",
+        "--svg",
         file.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -277,20 +292,54 @@ fn robots_plan_json_replays_to_the_goal() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-
 #[test]
 fn every_robots_command_validates_against_its_schema() {
     use ics_robots::report::{GraspReport, MicadReport, NavigationReport, PlanReport};
-    let j = json_of(&ics(&["robots", "grasp", "triangle", "--robot-radius", "31", "--json"]));
+    let j = json_of(&ics(&[
+        "robots",
+        "grasp",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--json",
+    ]));
     validate::<GraspReport>(&j);
-    let j = json_of(&ics(&["robots", "plan", "triangle", "--robot-radius", "31", "--start", "0,0,0", "--goal", "100,50,1", "--json"]));
+    let j = json_of(&ics(&[
+        "robots",
+        "plan",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "100,50,1",
+        "--json",
+    ]));
     validate::<PlanReport>(&j);
-    let j = json_of(&ics(&["robots", "micad", "pentagon", "--robot-radius", "10", "--json"]));
+    let j = json_of(&ics(&[
+        "robots",
+        "micad",
+        "pentagon",
+        "--robot-radius",
+        "10",
+        "--json",
+    ]));
     validate::<MicadReport>(&j);
     assert_eq!(j["triples"].as_array().unwrap().len(), 10);
     let j = json_of(&ics(&[
-        "robots", "navigate", "triangle", "--robot-radius", "31", "--obstacles", "data/parts/obstacles.json",
-        "--start", "0,0,0", "--goal", "650,120,1", "--json",
+        "robots",
+        "navigate",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--obstacles",
+        "data/parts/obstacles.json",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "650,120,1",
+        "--json",
     ]));
     validate::<NavigationReport>(&j);
 }
@@ -300,7 +349,16 @@ fn every_robots_command_validates_against_its_schema() {
 #[test]
 fn far_poses_keep_delta_star() {
     for x in ["0", "1e8", "1e12", "1e300"] {
-        let j = json_of(&ics(&["robots", "grasp", "triangle", "--robot-radius", "31", "--pose", &format!("{x},0,0"), "--json"]));
+        let j = json_of(&ics(&[
+            "robots",
+            "grasp",
+            "triangle",
+            "--robot-radius",
+            "31",
+            "--pose",
+            &format!("{x},0,0"),
+            "--json",
+        ]));
         let d = j["delta_star"].as_f64().unwrap();
         assert!((d - 42.8073991674).abs() < 1e-6, "x = {x}: δ* {d}");
     }
@@ -310,7 +368,15 @@ fn far_poses_keep_delta_star() {
 fn micad_reports_discs_outside_the_edges() {
     let dir = tmp("micad");
     let j = json_of(&ics(&[
-        "robots", "micad", "triangle", "--robot-radius", "31", "--edges", "0,1,2", "--json", "--svg",
+        "robots",
+        "micad",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--edges",
+        "0,1,2",
+        "--json",
+        "--svg",
         dir.join("svg").to_str().unwrap(),
     ]));
     assert_eq!(j["case"], "double");
@@ -325,7 +391,9 @@ fn micad_reports_discs_outside_the_edges() {
     }
     assert!(j.get("triples").is_none());
     for f in ["micads.svg", "envelope.svg"] {
-        assert!(std::fs::read_to_string(dir.join("svg").join(f)).unwrap().starts_with("<svg"));
+        assert!(std::fs::read_to_string(dir.join("svg").join(f))
+            .unwrap()
+            .starts_with("<svg"));
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -334,22 +402,60 @@ fn micad_reports_discs_outside_the_edges() {
 fn navigate_and_follow_replay_to_the_goal() {
     let dir = tmp("nav");
     let out = ics(&[
-        "robots", "navigate", "pentagon", "--robot-radius", "0.05", "--obstacles", "data/parts/slalom.json",
-        "--start", "0,0,0", "--goal", "10,0,0.5", "--json", "--svg", dir.join("svg").to_str().unwrap(),
+        "robots",
+        "navigate",
+        "pentagon",
+        "--robot-radius",
+        "0.05",
+        "--obstacles",
+        "data/parts/slalom.json",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "10,0,0.5",
+        "--json",
+        "--svg",
+        dir.join("svg").to_str().unwrap(),
     ]);
     // The built-in pentagon is 100 across: it does not fit the slalom.
     assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
     assert!(stderr(&out).contains("no plan"), "{}", stderr(&out));
-    assert!(!dir.join("svg").exists(), "nothing written when there is no plan");
+    assert!(
+        !dir.join("svg").exists(),
+        "nothing written when there is no plan"
+    );
     let pent = dir.join("pent.json");
-    std::fs::write(&pent, r#"{"vertices": [[-0.72,-0.48],[0.4,-0.76],[0.84,0.08],[0.28,0.72],[-0.6,0.44]]}"#).unwrap();
+    std::fs::write(
+        &pent,
+        r#"{"vertices": [[-0.72,-0.48],[0.4,-0.76],[0.84,0.08],[0.28,0.72],[-0.6,0.44]]}"#,
+    )
+    .unwrap();
     let j = json_of(&ics(&[
-        "robots", "navigate", pent.to_str().unwrap(), "--robot-radius", "0.05", "--obstacles", "data/parts/slalom.json",
-        "--start", "0,0,0", "--goal", "10,0,0.5", "--json", "--svg", dir.join("svg").to_str().unwrap(),
+        "robots",
+        "navigate",
+        pent.to_str().unwrap(),
+        "--robot-radius",
+        "0.05",
+        "--obstacles",
+        "data/parts/slalom.json",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "10,0,0.5",
+        "--json",
+        "--svg",
+        dir.join("svg").to_str().unwrap(),
     ]));
-    assert!(std::fs::read_to_string(dir.join("svg/navigation.svg")).unwrap().starts_with("<svg"));
+    assert!(std::fs::read_to_string(dir.join("svg/navigation.svg"))
+        .unwrap()
+        .starts_with("<svg"));
     let check = |j: &serde_json::Value, goal: [f64; 3]| {
-        let mut q: Vec<[f64; 2]> = j["robots_start"].as_array().unwrap().iter().map(pt).collect();
+        let mut q: Vec<[f64; 2]> = j["robots_start"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(pt)
+            .collect();
         let steps = j["steps"].as_array().unwrap();
         assert_eq!(j["counts"]["steps"].as_u64().unwrap() as usize, steps.len());
         let mut last = None;
@@ -375,11 +481,34 @@ fn navigate_and_follow_replay_to_the_goal() {
     check(&j, [10.0, 0.0, 0.5]);
     // The navigation's path, followed without obstacles by `follow`.
     let nav = dir.join("nav.json");
-    std::fs::write(&nav, stdout(&ics(&[
-        "robots", "navigate", pent.to_str().unwrap(), "--robot-radius", "0.05", "--obstacles", "data/parts/slalom.json",
-        "--start", "0,0,0", "--goal", "10,0,0.5", "--json",
-    ]))).unwrap();
-    let f = json_of(&ics(&["robots", "follow", pent.to_str().unwrap(), "--robot-radius", "0.05", "--path", nav.to_str().unwrap(), "--json"]));
+    std::fs::write(
+        &nav,
+        stdout(&ics(&[
+            "robots",
+            "navigate",
+            pent.to_str().unwrap(),
+            "--robot-radius",
+            "0.05",
+            "--obstacles",
+            "data/parts/slalom.json",
+            "--start",
+            "0,0,0",
+            "--goal",
+            "10,0,0.5",
+            "--json",
+        ])),
+    )
+    .unwrap();
+    let f = json_of(&ics(&[
+        "robots",
+        "follow",
+        pent.to_str().unwrap(),
+        "--robot-radius",
+        "0.05",
+        "--path",
+        nav.to_str().unwrap(),
+        "--json",
+    ]));
     assert_eq!(f["command"], "robots follow");
     check(&f, [10.0, 0.0, 0.5]);
     let _ = std::fs::remove_dir_all(&dir);
@@ -412,11 +541,24 @@ fn ch6_commands_reject_bad_input() {
     }
     // No plan is exit 3, not bad input: the start inside a box.
     let boxed = dir.join("box.json");
-    std::fs::write(&boxed, r#"{"obstacles": [{"vertices": [[-100,-100],[100,-100],[100,100],[-100,100]]}]}"#).unwrap();
+    std::fs::write(
+        &boxed,
+        r#"{"obstacles": [{"vertices": [[-100,-100],[100,-100],[100,100],[-100,100]]}]}"#,
+    )
+    .unwrap();
     for cmd in ["navigate", "plan"] {
         let o = ics(&[
-            "robots", cmd, "triangle", "--robot-radius", "31", "--obstacles", boxed.to_str().unwrap(), "--start", "0,0,0",
-            "--goal", "650,120,1",
+            "robots",
+            cmd,
+            "triangle",
+            "--robot-radius",
+            "31",
+            "--obstacles",
+            boxed.to_str().unwrap(),
+            "--start",
+            "0,0,0",
+            "--goal",
+            "650,120,1",
         ]);
         assert_eq!(o.status.code(), Some(3), "{cmd}: {}", stderr(&o));
     }
@@ -429,11 +571,20 @@ fn ch6_commands_reject_bad_input() {
 fn ch6_golden_cases_reproduce() {
     let mut n = 0;
     let dir = repo().join("data/cases/ch6");
-    let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
     files.sort();
     for f in files {
-        let case: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
-        let args: Vec<String> = case["args"].as_array().unwrap().iter().map(|a| a.as_str().unwrap().to_string()).collect();
+        let case: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
+        let args: Vec<String> = case["args"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_str().unwrap().to_string())
+            .collect();
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = json_of(&ics(&args));
         let tol = case["tolerance"].as_f64().unwrap_or(0.0);
@@ -448,8 +599,16 @@ fn ch6_golden_cases_reproduce() {
             if let Some(w) = want.as_str() {
                 assert_eq!(v.as_str(), Some(w), "{}: {path}", f.display());
             } else {
-                let (got, want) = (v.as_f64().unwrap_or_else(|| panic!("{}: {path} missing", f.display())), want.as_f64().unwrap());
-                assert!((got - want).abs() <= tol * want.abs().max(1.0), "{}: {path} = {got}, expected {want}", f.display());
+                let (got, want) = (
+                    v.as_f64()
+                        .unwrap_or_else(|| panic!("{}: {path} missing", f.display())),
+                    want.as_f64().unwrap(),
+                );
+                assert!(
+                    (got - want).abs() <= tol * want.abs().max(1.0),
+                    "{}: {path} = {got}, expected {want}",
+                    f.display()
+                );
             }
             n += 1;
         }

@@ -208,7 +208,11 @@ impl Envelope {
             })
             .collect();
         let n = lines.map(|l| l.normal);
-        let raw = [cross2(&n[1], &n[2]), cross2(&n[2], &n[0]), cross2(&n[0], &n[1])];
+        let raw = [
+            cross2(&n[1], &n[2]),
+            cross2(&n[2], &n[0]),
+            cross2(&n[0], &n[1]),
+        ];
         let sum: Real = raw.iter().sum();
         let weights = raw.map(|x| x / sum);
         // N·q = cos θ (n·q) + sin θ (n × q): rot_dot(q, n) gives n·R(θ)q,
@@ -456,7 +460,11 @@ impl Envelope {
         let ab = b - a;
         let len = ab.norm();
         // Ends of the arc (the whole K(θ) there).
-        let ends: &[Real] = if hi - lo >= 2.0 * PI - 1e-12 { &[0.0] } else { &[lo, hi] };
+        let ends: &[Real] = if hi - lo >= 2.0 * PI - 1e-12 {
+            &[0.0]
+        } else {
+            &[lo, hi]
+        };
         for &th in ends {
             let k = self.swept_at(th);
             if let Some(p) = segment_hits_convex(a, b, &k, tol) {

@@ -183,7 +183,10 @@ fn flood(
             return (FloodResult::Escaped { cells: seen.len() }, poses(&seen));
         }
         if seen.len() > params.max_cells {
-            return (FloodResult::Inconclusive { cells: seen.len() }, poses(&seen));
+            return (
+                FloodResult::Inconclusive { cells: seen.len() },
+                poses(&seen),
+            );
         }
         let nbrs = [
             (c.0 + 1, c.1, c.2),

@@ -42,7 +42,9 @@ impl PosePath {
             .iter()
             .any(|p| !(p.theta.is_finite() && p.translation.iter().all(|v| v.is_finite())))
         {
-            return Err(RobotsError::InvalidParameter("a path pose is not finite".into()));
+            return Err(RobotsError::InvalidParameter(
+                "a path pose is not finite".into(),
+            ));
         }
         let mut lengths = vec![0.0];
         for w in poses.windows(2) {
@@ -79,7 +81,11 @@ impl PosePath {
         let k = self.segment(s);
         let (a, b) = (&self.poses[k], &self.poses[k + 1]);
         let len = self.lengths[k + 1] - self.lengths[k];
-        let u = if len > 0.0 { (s - self.lengths[k]) / len } else { 0.0 };
+        let u = if len > 0.0 {
+            (s - self.lengths[k]) / len
+        } else {
+            0.0
+        };
         Pose2 {
             theta: a.theta + (b.theta - a.theta) * u,
             translation: a.translation + (b.translation - a.translation) * u,
@@ -99,7 +105,8 @@ impl PosePath {
         if len <= 0.0 {
             return (0.0, self.lengths[k + 1]);
         }
-        let v = ((b.translation - a.translation).norm() + (b.theta - a.theta).abs() * w.norm()) / len;
+        let v =
+            ((b.translation - a.translation).norm() + (b.theta - a.theta).abs() * w.norm()) / len;
         (v, self.lengths[k + 1])
     }
 }
@@ -177,10 +184,18 @@ pub fn lens_target(a: &Point2, b: &Point2, rho: Real, n: &Vector2) -> Option<Poi
     // The two boundary intersections (equal radii: on the bisector).
     let mid = Point2::from((a.coords + b.coords) * 0.5);
     let half = (rho * rho - 0.25 * d * d).max(0.0).sqrt();
-    let e = if d > 0.0 { (b - a) / d } else { Vector2::new(1.0, 0.0) };
+    let e = if d > 0.0 {
+        (b - a) / d
+    } else {
+        Vector2::new(1.0, 0.0)
+    };
     let perp = Vector2::new(-e.y, e.x);
     let (p1, p2) = (mid + perp * half, mid - perp * half);
-    Some(if n.dot(&p1.coords) >= n.dot(&p2.coords) { p1 } else { p2 })
+    Some(if n.dot(&p1.coords) >= n.dot(&p2.coords) {
+        p1
+    } else {
+        p2
+    })
 }
 
 /// One step of the robots: where they go, for which advance.
@@ -301,7 +316,11 @@ pub fn follow(
             }
             halvings += 1;
             delta *= 0.5;
-            if path.at(s + delta).translation.metric_distance(&path.at(s).translation) < min
+            if path
+                .at(s + delta)
+                .translation
+                .metric_distance(&path.at(s).translation)
+                < min
                 && delta < min
             {
                 return Err(RobotsError::NoPlan(format!(

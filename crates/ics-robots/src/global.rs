@@ -158,7 +158,11 @@ fn extend(t: &mut Tree, q: &Pose2, body: &Body, obs: &ObstacleSet, step: Real, g
     let k = t.nearest(q, body.radius);
     let from = t.nodes[k];
     let d = dist(&from, q, body.radius);
-    let (to, reached) = if d <= step { (*q, true) } else { (interp(&from, q, step / d), false) };
+    let (to, reached) = if d <= step {
+        (*q, true)
+    } else {
+        (interp(&from, q, step / d), false)
+    };
     if !motion_free(body, obs, &from, &to, gap) {
         return Ext::Trapped;
     }
@@ -212,22 +216,43 @@ pub fn global_path(
         let mut pad = (0.5 * span).max(4.0 * radius);
         let lo0 = Vector2::new(start.x().min(goal.x()), start.y().min(goal.y()));
         let hi0 = Vector2::new(start.x().max(goal.x()), start.y().max(goal.y()));
-        let mut ta = Tree { nodes: vec![*start], parent: vec![0] };
-        let mut tb = Tree { nodes: vec![*goal], parent: vec![0] };
+        let mut ta = Tree {
+            nodes: vec![*start],
+            parent: vec![0],
+        };
+        let mut tb = Tree {
+            nodes: vec![*goal],
+            parent: vec![0],
+        };
         let mut a_is_start = true;
         let mut used = 0usize;
         loop {
-            let lo = Vector2::new((lo0.x - pad).max(bounds[0].x), (lo0.y - pad).max(bounds[0].y));
-            let hi = Vector2::new((hi0.x + pad).min(bounds[1].x), (hi0.y + pad).min(bounds[1].y));
-            let full = lo.x <= bounds[0].x && lo.y <= bounds[0].y && hi.x >= bounds[1].x && hi.y >= bounds[1].y;
-            let budget = if full { opts.max_samples - used } else { (opts.max_samples / 4).min(opts.max_samples - used) };
+            let lo = Vector2::new(
+                (lo0.x - pad).max(bounds[0].x),
+                (lo0.y - pad).max(bounds[0].y),
+            );
+            let hi = Vector2::new(
+                (hi0.x + pad).min(bounds[1].x),
+                (hi0.y + pad).min(bounds[1].y),
+            );
+            let full = lo.x <= bounds[0].x
+                && lo.y <= bounds[0].y
+                && hi.x >= bounds[1].x
+                && hi.y >= bounds[1].y;
+            let budget = if full {
+                opts.max_samples - used
+            } else {
+                (opts.max_samples / 4).min(opts.max_samples - used)
+            };
             for _ in 0..budget {
                 used += 1;
                 let q = Pose2 {
                     theta: rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
                     translation: Vector2::new(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)),
                 };
-                if let Some(p) = rrt_connect_step(&mut ta, &mut tb, &q, &body, obstacles, step, gap, a_is_start) {
+                if let Some(p) = rrt_connect_step(
+                    &mut ta, &mut tb, &q, &body, obstacles, step, gap, a_is_start,
+                ) {
                     return finish(p, &body, obstacles, gap, opts, &mut rng, goal);
                 }
                 std::mem::swap(&mut ta, &mut tb);
@@ -318,12 +343,17 @@ fn unwrap_theta(p: &mut [Pose2]) {
 
 /// Whether a whole path is free for `poly` grown by `grow` (the same test
 /// as the planner's, for callers that check a given path).
-pub fn path_free(poly: &ConvexPolygon, grow: Real, obstacles: &ObstacleSet, path: &[Pose2]) -> bool {
+pub fn path_free(
+    poly: &ConvexPolygon,
+    grow: Real,
+    obstacles: &ObstacleSet,
+    path: &[Pose2],
+) -> bool {
     let tol = 0.02 * grow.max(1e-9 * poly.diameter());
     let verts = grown_polygon(poly, grow, tol);
     let radius = verts.iter().map(|v| v.coords.norm()).fold(0.0, Real::max);
     let body = Body { verts, radius };
     let gap = 1e-6 * (poly.diameter() + grow);
-    path.windows(2).all(|w| motion_free(&body, obstacles, &w[0], &w[1], gap))
+    path.windows(2)
+        .all(|w| motion_free(&body, obstacles, &w[0], &w[1], gap))
 }
-

@@ -35,7 +35,9 @@
 
 use crate::error::RobotsError;
 use crate::grasp::{equilibrium_weights, immobilizing_grasp, GrownEdge};
-use ics_core::geometry::{point_segment_distance2, polygon_from_halfplanes, ConvexPolygon, HalfPlane2};
+use ics_core::geometry::{
+    point_segment_distance2, polygon_from_halfplanes, ConvexPolygon, HalfPlane2,
+};
 use ics_core::homotopy::{solve_total_degree, HomotopyOptions, PolySystem, Polynomial};
 use ics_core::math::{Matrix3, Point2, Pose2, Real, Vector2, Vector3};
 use schemars::JsonSchema;
@@ -241,10 +243,7 @@ fn real_roots3(
 /// The touching point and whether it lies inside its grown edge.
 fn foot(l: &GrownEdge, c: &Point2) -> (Point2, Real) {
     let eta = l.direction.dot(&c.coords);
-    (
-        l.point(eta),
-        (eta - l.eta_min).min(l.eta_max - eta),
-    )
+    (l.point(eta), (eta - l.eta_min).min(l.eta_max - eta))
 }
 
 /// One candidate of the double-contact system, checked.
@@ -369,7 +368,12 @@ pub fn radius_at(lines: &[GrownEdge; 3], r: &[Real; 3], c: &Point2) -> Option<Re
             return None;
         }
     }
-    let ok = |rho: Real| pair_constraints(lines, r, c, rho).0.iter().all(|&v| v <= 0.0);
+    let ok = |rho: Real| {
+        pair_constraints(lines, r, c, rho)
+            .0
+            .iter()
+            .all(|&v| v <= 0.0)
+    };
     if !ok(0.0) {
         return None;
     }
@@ -470,7 +474,9 @@ fn convex_optimum(lines: &[GrownEdge; 3], r: &[Real; 3], scale: Real) -> Option<
     }
     let (smin, smax) = poly
         .iter()
-        .fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), p| (a.min(p.x), b.max(p.x)));
+        .fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.x), b.max(p.x))
+        });
     let t_range = |s: Real| -> Option<(Real, Real)> {
         let (mut lo, mut hi) = (Real::NEG_INFINITY, Real::INFINITY);
         for h in &hs {
@@ -506,7 +512,12 @@ fn convex_optimum(lines: &[GrownEdge; 3], r: &[Real; 3], scale: Real) -> Option<
 /// One ordered pair `(i, j)` of the triple-contact system (6.2): robot i
 /// at `A_i`, robots j and k on their edges, every distance of `q⁰` grown
 /// by δ. Returns the smallest valid δ > 0.
-fn triple_contact_pair(lines: &[GrownEdge; 3], q0: &[Point2; 3], i: usize, j: usize) -> Option<Real> {
+fn triple_contact_pair(
+    lines: &[GrownEdge; 3],
+    q0: &[Point2; 3],
+    i: usize,
+    j: usize,
+) -> Option<Real> {
     let k = 3 - i - j;
     let a = far_end(lines, i, j);
     let d = |x: usize, y: usize| (q0[x] - q0[y]).norm();

@@ -105,7 +105,13 @@ pub fn clear_step(
         return true;
     }
     for mask in 0..8u32 {
-        let q: [Point2; 3] = std::array::from_fn(|i| if mask & (1 << i) != 0 { p.to[i] } else { p.from[i] });
+        let q: [Point2; 3] = std::array::from_fn(|i| {
+            if mask & (1 << i) != 0 {
+                p.to[i]
+            } else {
+                p.from[i]
+            }
+        });
         let env = Envelope::new(&m.polygon, &m.lines, &q);
         stats.corner_envelopes += 1;
         if let Some([lo, hi]) = env.bounding_box() {
@@ -154,7 +160,9 @@ pub fn navigate(
 ) -> Result<Navigation, RobotsError> {
     for (name, p) in [("start", &start), ("goal", &goal)] {
         if !(p.theta.is_finite() && p.translation.iter().all(|v| v.is_finite())) {
-            return Err(RobotsError::InvalidParameter(format!("{name} pose must be finite")));
+            return Err(RobotsError::InvalidParameter(format!(
+                "{name} pose must be finite"
+            )));
         }
     }
     if !(opts.epsilon > 0.0 && opts.epsilon.is_finite()) {
@@ -162,18 +170,35 @@ pub fn navigate(
     }
     let m = match opts.edges {
         Some(e) => micad(polygon, radius, e)?,
-        None => best_micad(polygon, radius).ok_or_else(|| RobotsError::NoPlan(
-            "no edge triple of the polygon has capture discs".into(),
-        ))?,
+        None => best_micad(polygon, radius).ok_or_else(|| {
+            RobotsError::NoPlan("no edge triple of the polygon has capture discs".into())
+        })?,
     };
     let grow = 2.0 * radius + opts.epsilon * polygon.diameter();
     let bounds = sampling_bounds(polygon, grow, obstacles, &start, &goal);
     let t0 = std::time::Instant::now();
-    let path = global_path(polygon, grow, obstacles, &start, &goal, bounds, &opts.global)?;
+    let path = global_path(
+        polygon,
+        grow,
+        obstacles,
+        &start,
+        &goal,
+        bounds,
+        &opts.global,
+    )?;
     let t1 = t0.elapsed().as_secs_f64();
-    let pp = PosePath::new(path.clone(), polygon.vertices().iter().map(|v| v.coords.norm()).fold(0.0, Real::max))?;
+    let pp = PosePath::new(
+        path.clone(),
+        polygon
+            .vertices()
+            .iter()
+            .map(|v| v.coords.norm())
+            .fold(0.0, Real::max),
+    )?;
     let mut stats = ClearStats::default();
-    let following = follow(&m, &pp, &opts.follow, &mut |p| clear_step(&m, obstacles, p, &mut stats))?;
+    let following = follow(&m, &pp, &opts.follow, &mut |p| {
+        clear_step(&m, obstacles, p, &mut stats)
+    })?;
     Ok(Navigation {
         micad: m,
         path,

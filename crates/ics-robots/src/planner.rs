@@ -303,7 +303,8 @@ impl Checker {
         self.grown.envelope_clear(&env)
     }
     fn body_clear(&self, caps: &Capabilities, pose: &Pose2) -> bool {
-        self.scene.footprint_clear(&caps.grasp.polygon, pose, 0.0, self.clearance)
+        self.scene
+            .footprint_clear(&caps.grasp.polygon, pose, 0.0, self.clearance)
     }
 }
 

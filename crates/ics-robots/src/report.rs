@@ -472,7 +472,8 @@ impl NavigationReport {
         obstacles: (usize, usize),
         seconds: Real,
     ) -> NavigationReport {
-        let mut r = NavigationReport::follow(name, &n.micad, &n.path, &n.following, obstacles, seconds);
+        let mut r =
+            NavigationReport::follow(name, &n.micad, &n.path, &n.following, obstacles, seconds);
         r.grown_by = n.grown_by;
         r.counts.disc_accepts = n.stats.disc_accepts;
         r.counts.corner_envelopes = n.stats.corner_envelopes;
@@ -506,7 +507,10 @@ impl PathFile {
 /// The polygon radius used as the path metric's `R` (largest vertex
 /// distance from the reference point).
 pub fn polygon_radius(p: &ConvexPolygon) -> Real {
-    p.vertices().iter().map(|v| v.coords.norm()).fold(0.0, Real::max)
+    p.vertices()
+        .iter()
+        .map(|v| v.coords.norm())
+        .fold(0.0, Real::max)
 }
 
 /// A unit vector as `[x, y]`.

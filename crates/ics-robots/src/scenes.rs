@@ -27,7 +27,10 @@ pub fn rect(x0: Real, y0: Real, x1: Real, y1: Real) -> ConvexPolygon {
 /// robots of radius 31.
 pub fn demo() -> (Vec<ConvexPolygon>, Pose2, Pose2) {
     (
-        vec![rect(200.0, -60.0, 260.0, 140.0), rect(380.0, 60.0, 470.0, 260.0)],
+        vec![
+            rect(200.0, -60.0, 260.0, 140.0),
+            rect(380.0, 60.0, 470.0, 260.0),
+        ],
         Pose2::new(0.0, 0.0, 0.0),
         Pose2::new(650.0, 120.0, 1.0),
     )
@@ -42,7 +45,11 @@ pub fn cluttered(edges: usize, seed: u64) -> Vec<ConvexPolygon> {
     let mut rng = SplitMix64::new(seed);
     let mut k = 0usize;
     while obs.iter().map(|o| o.len()).sum::<usize>() + 4 <= edges {
-        let band = if k % 2 == 0 { (600.0, 900.0) } else { (-800.0, -500.0) };
+        let band = if k % 2 == 0 {
+            (600.0, 900.0)
+        } else {
+            (-800.0, -500.0)
+        };
         let x = rng.uniform(-300.0, 950.0);
         let y = rng.uniform(band.0, band.1);
         obs.push(rect(x, y, x + 12.0, y + 12.0));

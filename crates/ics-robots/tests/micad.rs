@@ -185,7 +185,13 @@ fn double_contact_radius_matches_direct_search() {
             if m.case == MicadCase::Triple {
                 triple += 1;
                 let found = search(poly, &m.lines);
-                eprintln!("TRIPLE {:?} n={} ρ {:.6} search {:?}", m.edges, poly.len(), m.radius, found.map(|f| f.0));
+                eprintln!(
+                    "TRIPLE {:?} n={} ρ {:.6} search {:?}",
+                    m.edges,
+                    poly.len(),
+                    m.radius,
+                    found.map(|f| f.0)
+                );
                 continue;
             }
             let (r, c) = search(poly, &m.lines).expect("the MICaD centre is feasible");
@@ -269,7 +275,11 @@ fn robots_inside_micads_cage_the_polygon() {
     for (poly, radius) in &shapes {
         for t in all_micads(poly, *radius).into_iter().take(2) {
             let Ok(m) = t.micad else { continue };
-            let pose = Pose2::new(rng.uniform(-20.0, 20.0), rng.uniform(-20.0, 20.0), rng.uniform(-3.0, 3.0));
+            let pose = Pose2::new(
+                rng.uniform(-20.0, 20.0),
+                rng.uniform(-20.0, 20.0),
+                rng.uniform(-3.0, 3.0),
+            );
             for trial in 1..3 {
                 // Robots in the discs shrunk to 85% (the last trial on that rim, far
                 // out): at the rim itself the cage is critical and the
@@ -287,9 +297,18 @@ fn robots_inside_micads_cage_the_polygon() {
                 });
                 for geo in [
                     Geometry::Model { lines: m.lines },
-                    Geometry::True { polygon: poly.clone(), radius: *radius },
+                    Geometry::True {
+                        polygon: poly.clone(),
+                        radius: *radius,
+                    },
                 ] {
-                    let res = flood_fill(&geo, &q, &pose, FloodMode::Possible, &flood_params(&m, 16.0));
+                    let res = flood_fill(
+                        &geo,
+                        &q,
+                        &pose,
+                        FloodMode::Possible,
+                        &flood_params(&m, 16.0),
+                    );
                     assert!(
                         matches!(res, FloodResult::Bounded { .. }),
                         "trial {trial} {:?} {:?} {:?} ρ {}: {res:?}",
@@ -313,13 +332,22 @@ fn bigger_discs_let_the_polygon_escape() {
     let tri = equilateral_triangle(125.0);
     let m = micad(&tri, 31.0, [0, 1, 2]).unwrap();
     let pose = Pose2::identity();
-    let q: [Point2; 3] = std::array::from_fn(|i| m.immobilizing[i] - m.lines[i].normal * (6.0 * m.radius));
+    let q: [Point2; 3] =
+        std::array::from_fn(|i| m.immobilizing[i] - m.lines[i].normal * (6.0 * m.radius));
     let start = {
         let a = ics_robots::cage::free_triangle(&m.lines, &q, 0.0).unwrap();
-        Pose2 { theta: 0.0, translation: (a[0].coords + a[1].coords + a[2].coords) / 3.0 }
+        Pose2 {
+            theta: 0.0,
+            translation: (a[0].coords + a[1].coords + a[2].coords) / 3.0,
+        }
     };
-    let res = flood_fill(&Geometry::Model { lines: m.lines }, &q, &start, FloodMode::Definite, &flood_params(&m, 10.0));
+    let res = flood_fill(
+        &Geometry::Model { lines: m.lines },
+        &q,
+        &start,
+        FloodMode::Definite,
+        &flood_params(&m, 10.0),
+    );
     assert!(matches!(res, FloodResult::Escaped { .. }), "{res:?}");
     let _ = pose;
 }
-

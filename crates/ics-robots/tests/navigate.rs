@@ -14,7 +14,12 @@ use std::time::Instant;
 
 fn rect(x0: Real, y0: Real, x1: Real, y1: Real) -> ConvexPolygon {
     ConvexPolygon::new(
-        vec![Point2::new(x0, y0), Point2::new(x1, y0), Point2::new(x1, y1), Point2::new(x0, y1)],
+        vec![
+            Point2::new(x0, y0),
+            Point2::new(x1, y0),
+            Point2::new(x1, y1),
+            Point2::new(x0, y1),
+        ],
         &Tolerances::default(),
     )
     .unwrap()
@@ -22,7 +27,10 @@ fn rect(x0: Real, y0: Real, x1: Real, y1: Real) -> ConvexPolygon {
 
 /// The demo scene: data/parts/obstacles.json.
 fn demo_obstacles() -> Vec<ConvexPolygon> {
-    vec![rect(200.0, -60.0, 260.0, 140.0), rect(380.0, 60.0, 470.0, 260.0)]
+    vec![
+        rect(200.0, -60.0, 260.0, 140.0),
+        rect(380.0, 60.0, 470.0, 260.0),
+    ]
 }
 
 /// The slalom of issue 17: two offset walls between two long ones.
@@ -64,11 +72,22 @@ fn check_replay(nav: &Navigation, goal: &Pose2) {
 fn check_cage_and_obstacles(nav: &Navigation, obstacles: &[ConvexPolygon], every: usize) {
     let m = &nav.micad;
     let f = &nav.following;
-    let geo = Geometry::True { polygon: m.polygon.clone(), radius: m.robot_radius };
+    let geo = Geometry::True {
+        polygon: m.polygon.clone(),
+        radius: m.robot_radius,
+    };
     let mut q = f.robots_start;
     let groups = f.advances.len();
     let mut s = 0.0;
-    let path = ics_robots::follow::PosePath::new(nav.path.clone(), m.polygon.vertices().iter().map(|v| v.coords.norm()).fold(0.0, Real::max)).unwrap();
+    let path = ics_robots::follow::PosePath::new(
+        nav.path.clone(),
+        m.polygon
+            .vertices()
+            .iter()
+            .map(|v| v.coords.norm())
+            .fold(0.0, Real::max),
+    )
+    .unwrap();
     let mut checked = 0;
     for g in 0..groups {
         let moves: Vec<_> = f.steps.iter().filter(|st| st.group == g).collect();
@@ -81,17 +100,28 @@ fn check_cage_and_obstacles(nav: &Navigation, obstacles: &[ConvexPolygon], every
                 }
                 let h = m.radius / 5.0;
                 let arm = m.polygon.diameter() + 4.0 * m.radius;
-                let fp = FloodParams { cell: h, dtheta: (h / arm).min(0.01), bound: 3.0 * m.polygon.diameter(), max_cells: 4_000_000 };
+                let fp = FloodParams {
+                    cell: h,
+                    dtheta: (h / arm).min(0.01),
+                    bound: 3.0 * m.polygon.diameter(),
+                    max_cells: 4_000_000,
+                };
                 let (res, poses) = flood_fill_poses(&geo, &qq, &seed, FloodMode::Possible, &fp);
-                assert!(matches!(res, FloodResult::Bounded { .. }), "group {g} at {u}: {res:?}");
+                assert!(
+                    matches!(res, FloodResult::Bounded { .. }),
+                    "group {g} at {u}: {res:?}"
+                );
                 for p in poses.iter().step_by(7) {
                     // Only poses that are truly free (the flood fill keeps
                     // cells that might be).
-                    let free = (0..3).all(|i| m.polygon.signed_distance(&p.inverse_apply(&qq[i])) >= m.robot_radius);
+                    let free = (0..3).all(|i| {
+                        m.polygon.signed_distance(&p.inverse_apply(&qq[i])) >= m.robot_radius
+                    });
                     if !free {
                         continue;
                     }
-                    let body: Vec<Point2> = m.polygon.vertices().iter().map(|v| p.apply(v)).collect();
+                    let body: Vec<Point2> =
+                        m.polygon.vertices().iter().map(|v| p.apply(v)).collect();
                     for o in obstacles {
                         let d = ics_robots::obstacles::convex_distance(&body, o.vertices());
                         assert!(d > 0.0, "group {g}: caged pose {p:?} touches an obstacle");
@@ -136,7 +166,11 @@ fn slalom_navigation_from_several_starts() {
     let obstacles = slalom();
     let set = ObstacleSet::new(obstacles.clone());
     let goal = Pose2::new(10.0, 0.0, 0.5);
-    for start in [Pose2::new(0.0, 0.0, 0.0), Pose2::new(0.8, -2.0, 1.0), Pose2::new(1.4, 2.5, -0.5)] {
+    for start in [
+        Pose2::new(0.0, 0.0, 0.0),
+        Pose2::new(0.8, -2.0, 1.0),
+        Pose2::new(1.4, 2.5, -0.5),
+    ] {
         let t = Instant::now();
         let nav = navigate(&pent, 0.05, &set, start, goal, &NavigateOptions::default()).unwrap();
         eprintln!(

@@ -242,7 +242,12 @@ fn obstacle_plan_is_collision_free() {
 
 fn rect(x0: Real, y0: Real, x1: Real, y1: Real) -> ConvexPolygon {
     ConvexPolygon::new(
-        vec![Point2::new(x0, y0), Point2::new(x1, y0), Point2::new(x1, y1), Point2::new(x0, y1)],
+        vec![
+            Point2::new(x0, y0),
+            Point2::new(x1, y0),
+            Point2::new(x1, y1),
+            Point2::new(x0, y1),
+        ],
         &Default::default(),
     )
     .unwrap()
@@ -264,9 +269,18 @@ fn slalom_plans_from_every_start() {
         rect(6.5, -1.0, 6.8, 4.0),
     ];
     let goal = Pose2::new(10.0, 0.0, 0.5);
-    let opts = PlanOptions { obstacles: obstacles.clone(), ..Default::default() };
-    for start in [Pose2::new(0.0, 0.0, 0.0), Pose2::new(0.8, -2.0, 1.0), Pose2::new(1.4, 2.5, -0.5), Pose2::new(0.8, 0.0, 0.0)] {
-        let p = plan(&pent, 0.05, start, goal, &opts).unwrap_or_else(|e| panic!("from {start:?}: {e}"));
+    let opts = PlanOptions {
+        obstacles: obstacles.clone(),
+        ..Default::default()
+    };
+    for start in [
+        Pose2::new(0.0, 0.0, 0.0),
+        Pose2::new(0.8, -2.0, 1.0),
+        Pose2::new(1.4, 2.5, -0.5),
+        Pose2::new(0.8, 0.0, 0.0),
+    ] {
+        let p =
+            plan(&pent, 0.05, start, goal, &opts).unwrap_or_else(|e| panic!("from {start:?}: {e}"));
         ends_at_goal(&p, &goal);
         assert!(p.path.len() >= 2);
         for s in &p.steps {
@@ -274,14 +288,20 @@ fn slalom_plans_from_every_start() {
             for k in 0..=n {
                 let c = s.at(k as Real / n as Real);
                 for o in &obstacles {
-                    assert!(o.signed_distance(&c) >= 0.05, "robot {} hits a wall at {c:?}", s.robot);
+                    assert!(
+                        o.signed_distance(&c) >= 0.05,
+                        "robot {} hits a wall at {c:?}",
+                        s.robot
+                    );
                 }
             }
         }
         for w in &p.waypoints {
             let body = pent.transformed(&w.iso());
             for o in &obstacles {
-                assert!(ics_robots::obstacles::convex_distance(body.vertices(), o.vertices()) > 0.0);
+                assert!(
+                    ics_robots::obstacles::convex_distance(body.vertices(), o.vertices()) > 0.0
+                );
             }
         }
     }

@@ -51,14 +51,38 @@ pub fn micad_svg(m: &Micad, title: &str) -> String {
     }
     let mut svg = Svg::new(Bounds::around(pts, 0.06), 560.0);
     svg.set_title(title);
-    envelope_outlines(&mut svg, &env, 24, &Style::stroke("#9ab", 0.6).with_opacity(0.5));
-    svg.polygon(&placed(&m.polygon, &pose), &Style::filled("#cfe3f5", "#1d4f7a", 1.6));
+    envelope_outlines(
+        &mut svg,
+        &env,
+        24,
+        &Style::stroke("#9ab", 0.6).with_opacity(0.5),
+    );
+    svg.polygon(
+        &placed(&m.polygon, &pose),
+        &Style::filled("#cfe3f5", "#1d4f7a", 1.6),
+    );
     for i in 0..3 {
         let l = &m.lines[i];
-        svg.line(l.point(l.eta_min), l.point(l.eta_max), &Style::stroke("#1d4f7a", 0.8).dashed("4,3"));
-        svg.circle(m.centers[i], m.radius, &Style::filled("#f5d9a8", PALETTE[i], 1.4).with_opacity(0.8));
-        svg.circle(m.immobilizing[i], m.robot_radius, &Style::stroke(PALETTE[i], 1.0).dashed("3,2"));
-        svg.circle(m.immobilizing[i], 1.5 * svg_unit(m), &Style::filled(PALETTE[i], PALETTE[i], 0.5));
+        svg.line(
+            l.point(l.eta_min),
+            l.point(l.eta_max),
+            &Style::stroke("#1d4f7a", 0.8).dashed("4,3"),
+        );
+        svg.circle(
+            m.centers[i],
+            m.radius,
+            &Style::filled("#f5d9a8", PALETTE[i], 1.4).with_opacity(0.8),
+        );
+        svg.circle(
+            m.immobilizing[i],
+            m.robot_radius,
+            &Style::stroke(PALETTE[i], 1.0).dashed("3,2"),
+        );
+        svg.circle(
+            m.immobilizing[i],
+            1.5 * svg_unit(m),
+            &Style::filled(PALETTE[i], PALETTE[i], 0.5),
+        );
         svg.text(m.centers[i], &format!("{i}"), 12.0, PALETTE[i]);
     }
     svg.raw("<!-- MICaD discs -->");
@@ -103,17 +127,35 @@ pub fn envelope_svg(m: &Micad, title: &str) -> String {
             &Style::stroke("#b36b00", 1.0).dashed("6,4"),
         );
     }
-    envelope_outlines(&mut svg, &env, 40, &Style::filled("#e6eef5", "#7a9bb5", 0.5).with_opacity(0.25));
+    envelope_outlines(
+        &mut svg,
+        &env,
+        40,
+        &Style::filled("#e6eef5", "#7a9bb5", 0.5).with_opacity(0.25),
+    );
     if let Some(arc) = env.arc() {
         for th in arc {
             let t = env.triangle(th)[0];
-            let p = Pose2 { theta: th, translation: t.coords };
-            svg.polygon(&placed(&m.polygon, &p), &Style::stroke("#1d4f7a", 1.2).dashed("5,3"));
+            let p = Pose2 {
+                theta: th,
+                translation: t.coords,
+            };
+            svg.polygon(
+                &placed(&m.polygon, &p),
+                &Style::stroke("#1d4f7a", 1.2).dashed("5,3"),
+            );
         }
     }
-    svg.polygon(&placed(&m.polygon, &Pose2::identity()), &Style::filled("#cfe3f5", "#1d4f7a", 1.5).with_opacity(0.9));
+    svg.polygon(
+        &placed(&m.polygon, &Pose2::identity()),
+        &Style::filled("#cfe3f5", "#1d4f7a", 1.5).with_opacity(0.9),
+    );
     for i in 0..3 {
-        svg.circle(m.centers[i], m.radius, &Style::filled("#f5d9a8", PALETTE[i], 1.2).with_opacity(0.8));
+        svg.circle(
+            m.centers[i],
+            m.radius,
+            &Style::filled("#f5d9a8", PALETTE[i], 1.2).with_opacity(0.8),
+        );
     }
     svg.raw("<!-- envelope -->");
     let (w, h) = svg.size();
@@ -163,7 +205,11 @@ pub fn navigation_svg(
     // Swept envelopes: the discs' envelope at the start of every few groups.
     let groups = steps.iter().map(|s| s.group).max().map_or(0, |g| g + 1);
     let every = (groups / 30).max(1);
-    let mut trails: [Vec<Point2>; 3] = [vec![robots_start[0]], vec![robots_start[1]], vec![robots_start[2]]];
+    let mut trails: [Vec<Point2>; 3] = [
+        vec![robots_start[0]],
+        vec![robots_start[1]],
+        vec![robots_start[2]],
+    ];
     for s in steps {
         trails[s.robot].push(s.to);
     }
@@ -172,7 +218,12 @@ pub fn navigation_svg(
     for gi in 0..groups {
         if gi % every == 0 {
             let env = Envelope::new(&m.polygon, &m.lines, &q);
-            envelope_outlines(&mut svg, &env, 6, &Style::stroke("#7a9bb5", 0.4).with_opacity(0.5));
+            envelope_outlines(
+                &mut svg,
+                &env,
+                6,
+                &Style::stroke("#7a9bb5", 0.4).with_opacity(0.5),
+            );
         }
         for s in steps.iter().filter(|s| s.group == gi) {
             q[s.robot] = s.to;
@@ -181,7 +232,10 @@ pub fn navigation_svg(
     let every_pose = (path.len() / 25).max(1);
     for (k, p) in path.iter().enumerate() {
         if k % every_pose == 0 {
-            svg.polygon(&placed(&m.polygon, p), &Style::stroke("#1d4f7a", 0.6).with_opacity(0.4));
+            svg.polygon(
+                &placed(&m.polygon, p),
+                &Style::stroke("#1d4f7a", 0.6).with_opacity(0.4),
+            );
         }
     }
     let centre: Vec<Point2> = path.iter().map(|p| Point2::from(p.translation)).collect();
@@ -190,12 +244,26 @@ pub fn navigation_svg(
         svg.polyline(&trails[i], &Style::stroke(PALETTE[i], 1.0));
     }
     if let (Some(a), Some(b)) = (path.first(), path.last()) {
-        svg.polygon(&placed(&m.polygon, a), &Style::filled("#cfe3f5", "#1d4f7a", 1.5).with_opacity(0.9));
-        svg.polygon(&placed(&m.polygon, b), &Style::filled("#d7f0dc", "#1f6b35", 1.5).with_opacity(0.9));
+        svg.polygon(
+            &placed(&m.polygon, a),
+            &Style::filled("#cfe3f5", "#1d4f7a", 1.5).with_opacity(0.9),
+        );
+        svg.polygon(
+            &placed(&m.polygon, b),
+            &Style::filled("#d7f0dc", "#1f6b35", 1.5).with_opacity(0.9),
+        );
     }
     for i in 0..3 {
-        svg.circle(robots_start[i], m.robot_radius, &Style::stroke(PALETTE[i], 1.4));
-        svg.circle(q[i], m.robot_radius, &Style::filled("#ffffff", PALETTE[i], 1.4).with_opacity(0.8));
+        svg.circle(
+            robots_start[i],
+            m.robot_radius,
+            &Style::stroke(PALETTE[i], 1.4),
+        );
+        svg.circle(
+            q[i],
+            m.robot_radius,
+            &Style::filled("#ffffff", PALETTE[i], 1.4).with_opacity(0.8),
+        );
     }
     svg.raw("<!-- navigation -->");
     let (w, h) = svg.size();

@@ -7,7 +7,10 @@ use ics_robots::clearance::ObstacleSet;
 use ics_robots::follow::{follow, FollowOptions, PosePath};
 use ics_robots::micad::{all_micads, micad};
 use ics_robots::navigate::{navigate, NavigateOptions};
-use ics_robots::report::{polygon_radius, MicadCounts, MicadReport, MicadSummary, NavigationReport, RobotsParams, TripleSummary};
+use ics_robots::report::{
+    polygon_radius, MicadCounts, MicadReport, MicadSummary, NavigationReport, RobotsParams,
+    TripleSummary,
+};
 use std::time::Instant;
 
 const OBSTACLES: &[u8] = include_bytes!("../../../../../data/parts/obstacles.json");
@@ -22,15 +25,26 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     let secs = t.elapsed().as_secs_f64();
     let rep = MicadReport {
         part: ics_core::report::PartReport::polygon(&name, &tri),
-        robots: RobotsParams { robot_radius: radius },
+        robots: RobotsParams {
+            robot_radius: radius,
+        },
         micad: MicadSummary::of(&m),
         triples: None,
-        counts: MicadCounts { triples: 1, with_discs: 1 },
+        counts: MicadCounts {
+            triples: 1,
+            with_discs: 1,
+        },
         seconds: secs,
     };
     r.write_doc("robots6/triangle-micad.json", "robots micad", &rep)?;
-    r.write("robots6/micads.svg", &ics_viz::robots_ch6::micad_svg(&m, "triangle, robots of radius 31: MICaDs"))?;
-    r.write("robots6/envelope.svg", &ics_viz::robots_ch6::envelope_svg(&m, "the envelope of the MICaD triple"))?;
+    r.write(
+        "robots6/micads.svg",
+        &ics_viz::robots_ch6::micad_svg(&m, "triangle, robots of radius 31: MICaDs"),
+    )?;
+    r.write(
+        "robots6/envelope.svg",
+        &ics_viz::robots_ch6::envelope_svg(&m, "the envelope of the MICaD triple"),
+    )?;
     html.push_str(&format!("<p>The thesis's triangle (125 cm sides, robots of radius 31): MICaD radius {:.3} ({:?} contact, {}), R<sub>ij</sub> = {:.3}, in {:.2} ms (<a href=\"robots6/triangle-micad.json\">JSON</a>).</p>\n", m.radius, m.case, if m.lemma5_root { "the root of Lemma 5's three quadratics" } else { "found by the convex search" }, m.capture_distances[0], 1e3 * secs));
     html.push_str(&figure("robots6/micads.svg", "the three capture discs, touching the grown edges at an immobilizing placement (Fig. 6.13); grey: the envelope of every pose caged by robots anywhere in the discs"));
     html.push_str(&figure("robots6/envelope.svg", "the envelope of the MICaD triple: K(θ) over the orientation arc, the polygon at its two extreme orientations, and the bounding box the R-tree is queried with"));
@@ -49,30 +63,97 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     html.push_str("<h3>Every edge triple of the pentagon (robot radius 10), best first</h3>\n");
     html.push_str(&table(&["edges", "radius", "case"], &rows));
     // Following a path without obstacles.
-    let path = PosePath::new(vec![Pose2::identity(), Pose2::new(150.0, 0.0, 0.5), Pose2::new(300.0, 100.0, 1.0)], polygon_radius(&tri))?;
+    let path = PosePath::new(
+        vec![
+            Pose2::identity(),
+            Pose2::new(150.0, 0.0, 0.5),
+            Pose2::new(300.0, 100.0, 1.0),
+        ],
+        polygon_radius(&tri),
+    )?;
     let t = Instant::now();
     let f = follow(&m, &path, &FollowOptions::default(), &mut |_| true)?;
     let fsecs = t.elapsed().as_secs_f64();
-    r.write_doc("robots6/follow.json", "robots follow", &NavigationReport::follow(&name, &m, &path.poses, &f, (0, 0), fsecs))?;
-    r.write("robots6/follow.svg", &ics_viz::robots_ch6::navigation_svg(&m, &path.poses, &f.robots_start, &f.steps, &[], "following (0,0,0) → (150,0,0.5) → (300,100,1)"))?;
+    r.write_doc(
+        "robots6/follow.json",
+        "robots follow",
+        &NavigationReport::follow(&name, &m, &path.poses, &f, (0, 0), fsecs),
+    )?;
+    r.write(
+        "robots6/follow.svg",
+        &ics_viz::robots_ch6::navigation_svg(
+            &m,
+            &path.poses,
+            &f.robots_start,
+            &f.steps,
+            &[],
+            "following (0,0,0) → (150,0,0.5) → (300,100,1)",
+        ),
+    )?;
     html.push_str(&format!("<h3>Following a path (§6.3)</h3><p>{} groups of simultaneous robot motions in {:.2} ms, each as long as the helicoid bound allows; the robots close onto the goal only at the end (<a href=\"robots6/follow.json\">JSON</a>).</p>\n", f.advances.len(), 1e3 * fsecs));
-    html.push_str(&figure("robots6/follow.svg", "the robots' paths (coloured) and the envelopes swept along the path (blue)"));
+    html.push_str(&figure(
+        "robots6/follow.svg",
+        "the robots' paths (coloured) and the envelopes swept along the path (blue)",
+    ));
     // Navigation among obstacles.
     let mut nav_rows = Vec::new();
     for (label, bytes, file, poly_name, rad, start, goal) in [
-        ("triangle among data/parts/obstacles.json", OBSTACLES, "data/parts/obstacles.json", "triangle", 31.0, Pose2::identity(), Pose2::new(650.0, 120.0, 1.0)),
-        ("pentagon 1.6 across through the slalom of data/parts/slalom.json", SLALOM, "data/parts/slalom.json", "slalom-pentagon", 0.05, Pose2::new(0.8, 0.0, 0.0), Pose2::new(10.0, 0.0, 0.5)),
+        (
+            "triangle among data/parts/obstacles.json",
+            OBSTACLES,
+            "data/parts/obstacles.json",
+            "triangle",
+            31.0,
+            Pose2::identity(),
+            Pose2::new(650.0, 120.0, 1.0),
+        ),
+        (
+            "pentagon 1.6 across through the slalom of data/parts/slalom.json",
+            SLALOM,
+            "data/parts/slalom.json",
+            "slalom-pentagon",
+            0.05,
+            Pose2::new(0.8, 0.0, 0.0),
+            Pose2::new(10.0, 0.0, 0.5),
+        ),
     ] {
         let obstacles = ics_io::parse_obstacles(bytes, file)?;
-        let poly = if poly_name == "triangle" { tri.clone() } else { ics_core::shapes::irregular_pentagon(1.6) };
+        let poly = if poly_name == "triangle" {
+            tri.clone()
+        } else {
+            ics_core::shapes::irregular_pentagon(1.6)
+        };
         let set = ObstacleSet::new(obstacles.clone());
         let t = Instant::now();
         let nav = navigate(&poly, rad, &set, start, goal, &NavigateOptions::default())?;
         let secs = t.elapsed().as_secs_f64();
-        let stem = if poly_name == "triangle" { "navigate-triangle" } else { "navigate-slalom" };
-        r.write_doc(&format!("robots6/{stem}.json"), "robots navigate", &NavigationReport::navigation(poly_name, &nav, (obstacles.len(), set.edge_count()), secs))?;
+        let stem = if poly_name == "triangle" {
+            "navigate-triangle"
+        } else {
+            "navigate-slalom"
+        };
+        r.write_doc(
+            &format!("robots6/{stem}.json"),
+            "robots navigate",
+            &NavigationReport::navigation(
+                poly_name,
+                &nav,
+                (obstacles.len(), set.edge_count()),
+                secs,
+            ),
+        )?;
         let fl = &nav.following;
-        r.write(&format!("robots6/{stem}.svg"), &ics_viz::robots_ch6::navigation_svg(&nav.micad, &nav.path, &fl.robots_start, &fl.steps, &obstacles, label))?;
+        r.write(
+            &format!("robots6/{stem}.svg"),
+            &ics_viz::robots_ch6::navigation_svg(
+                &nav.micad,
+                &nav.path,
+                &fl.robots_start,
+                &fl.steps,
+                &obstacles,
+                label,
+            ),
+        )?;
         nav_rows.push(vec![
             label.to_string(),
             format!("{}", nav.path.len()),
@@ -83,10 +164,15 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         html.push_str(&figure(&format!("robots6/{stem}.svg"), &format!("{label}: obstacles (grey), the object path, the robots' paths and the envelopes swept (<a href=\"robots6/{stem}.json\">JSON</a>)")));
     }
     html.push_str("<h3>Navigation among obstacles (§6.4)</h3>\n");
-    html.push_str(&table(&["scene", "path poses", "groups", "halvings", "seconds"], &nav_rows));
+    html.push_str(&table(
+        &["scene", "path poses", "groups", "halvings", "seconds"],
+        &nav_rows,
+    ));
     r.add(Section {
         id: "robots6".into(),
-        title: "Three disc robots: capture discs, path following, navigation among obstacles (ch. 6)".into(),
+        title:
+            "Three disc robots: capture discs, path following, navigation among obstacles (ch. 6)"
+                .into(),
         html,
     });
     Ok(())

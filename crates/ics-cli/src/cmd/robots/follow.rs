@@ -62,11 +62,35 @@ pub fn run(a: FollowArgs) -> anyhow::Result<()> {
         },
     };
     let f = follow(&m, &path, &FollowOptions::default(), &mut |_| true).map_err(user)?;
-    let report = NavigationReport::follow(&name, &m, &path.poses, &f, (0, 0), t0.elapsed().as_secs_f64());
+    let report = NavigationReport::follow(
+        &name,
+        &m,
+        &path.poses,
+        &f,
+        (0, 0),
+        t0.elapsed().as_secs_f64(),
+    );
     if let Some(dir) = svg {
-        let title = format!("{}: following a path of {} poses", crate::text::printable(&name), path.poses.len());
-        dir.write("follow.svg", ics_viz::robots_ch6::navigation_svg(&m, &path.poses, &f.robots_start, &f.steps, &[], &title))?;
-        dir.write("micads.svg", ics_viz::robots_ch6::micad_svg(&m, &format!("MICaDs of edges {:?}", m.edges)))?;
+        let title = format!(
+            "{}: following a path of {} poses",
+            crate::text::printable(&name),
+            path.poses.len()
+        );
+        dir.write(
+            "follow.svg",
+            ics_viz::robots_ch6::navigation_svg(
+                &m,
+                &path.poses,
+                &f.robots_start,
+                &f.steps,
+                &[],
+                &title,
+            ),
+        )?;
+        dir.write(
+            "micads.svg",
+            ics_viz::robots_ch6::micad_svg(&m, &format!("MICaDs of edges {:?}", m.edges)),
+        )?;
         let p = dir.commit()?;
         if !a.json {
             outln!("wrote {}/follow.svg and micads.svg", p.display())?;

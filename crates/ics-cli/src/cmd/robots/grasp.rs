@@ -48,12 +48,23 @@ pub fn run(a: GraspArgs) -> anyhow::Result<()> {
     let svg = a.svg.as_deref().map(OutDir::prepare).transpose()?;
     let t0 = Instant::now();
     // In the polygon's frame (accurate at any pose), then placed.
-    let an = analyze_local(&poly, a.robot_radius, edges, &pose, a.direction.map(|d| unit2(d.to_radians())))
-        .map_err(user)?;
+    let an = analyze_local(
+        &poly,
+        a.robot_radius,
+        edges,
+        &pose,
+        a.direction.map(|d| unit2(d.to_radians())),
+    )
+    .map_err(user)?;
     let report = GraspReport::new(&name, &an, &pose, t0.elapsed().as_secs_f64());
     if let Some(dir) = svg {
-        let world = ics_robots::analyze_cage(&an.grasp.at_pose(pose), pose.apply_vector(&an.direction)).map_err(user)?;
-        dir.write("grasp.svg", ics_viz::robots::grasp_svg(&world, &format!("{name}: edges {edges:?}")))?;
+        let world =
+            ics_robots::analyze_cage(&an.grasp.at_pose(pose), pose.apply_vector(&an.direction))
+                .map_err(user)?;
+        dir.write(
+            "grasp.svg",
+            ics_viz::robots::grasp_svg(&world, &format!("{name}: edges {edges:?}")),
+        )?;
         dir.write("curves.svg", ics_viz::robots::curves_plot(&world))?;
         let path = dir.commit()?;
         if !a.json {

@@ -39,28 +39,48 @@ pub fn run(a: MicadArgs) -> anyhow::Result<()> {
         None => {
             let all = all_micads(&poly, a.robot_radius);
             let Some(best) = all.iter().find_map(|t| t.micad.as_ref().ok()).cloned() else {
-                no_solution!("no edge triple of {name} has capture discs for robots of radius {}", a.robot_radius);
+                no_solution!(
+                    "no edge triple of {name} has capture discs for robots of radius {}",
+                    a.robot_radius
+                );
             };
             (best, Some(all))
         }
     };
     let seconds = t0.elapsed().as_secs_f64();
     let counts = match &triples {
-        Some(t) => MicadCounts { triples: t.len(), with_discs: t.iter().filter(|x| x.micad.is_ok()).count() },
-        None => MicadCounts { triples: 1, with_discs: 1 },
+        Some(t) => MicadCounts {
+            triples: t.len(),
+            with_discs: t.iter().filter(|x| x.micad.is_ok()).count(),
+        },
+        None => MicadCounts {
+            triples: 1,
+            with_discs: 1,
+        },
     };
     let report = MicadReport {
         part: ics_core::report::PartReport::polygon(&name, &poly),
-        robots: RobotsParams { robot_radius: a.robot_radius },
+        robots: RobotsParams {
+            robot_radius: a.robot_radius,
+        },
         micad: MicadSummary::of(&m),
-        triples: triples.as_ref().map(|t| t.iter().map(TripleSummary::of).collect()),
+        triples: triples
+            .as_ref()
+            .map(|t| t.iter().map(TripleSummary::of).collect()),
         counts,
         seconds,
     };
     if let Some(dir) = svg {
-        let title = format!("{}: MICaDs of edges {:?}", crate::text::printable(&name), m.edges);
+        let title = format!(
+            "{}: MICaDs of edges {:?}",
+            crate::text::printable(&name),
+            m.edges
+        );
         dir.write("micads.svg", ics_viz::robots_ch6::micad_svg(&m, &title))?;
-        dir.write("envelope.svg", ics_viz::robots_ch6::envelope_svg(&m, &format!("{title}: envelope")))?;
+        dir.write(
+            "envelope.svg",
+            ics_viz::robots_ch6::envelope_svg(&m, &format!("{title}: envelope")),
+        )?;
         let path = dir.commit()?;
         if !a.json {
             outln!("wrote {}/micads.svg and envelope.svg", path.display())?;
@@ -89,7 +109,11 @@ pub fn run(a: MicadArgs) -> anyhow::Result<()> {
         )?;
     }
     if let Some(t) = &report.triples {
-        outln!("  {} triples ({} with discs):", t.len(), report.counts.with_discs)?;
+        outln!(
+            "  {} triples ({} with discs):",
+            t.len(),
+            report.counts.with_discs
+        )?;
         for x in t {
             match (x.radius, x.case) {
                 (Some(r), Some(c)) => outln!("    {:?}: {:.6} ({:?})", x.edges, r, c)?,

@@ -71,12 +71,37 @@ pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let set = ObstacleSet::new(obstacles.clone());
     let nav = navigate(&poly, a.robot_radius, &set, start, goal, &opts).map_err(user)?;
-    let report = NavigationReport::navigation(&name, &nav, (obstacles.len(), set.edge_count()), t0.elapsed().as_secs_f64());
+    let report = NavigationReport::navigation(
+        &name,
+        &nav,
+        (obstacles.len(), set.edge_count()),
+        t0.elapsed().as_secs_f64(),
+    );
     if let Some(dir) = svg {
-        let title = format!("{}: navigation among {} obstacles", crate::text::printable(&name), obstacles.len());
+        let title = format!(
+            "{}: navigation among {} obstacles",
+            crate::text::printable(&name),
+            obstacles.len()
+        );
         let f = &nav.following;
-        dir.write("navigation.svg", ics_viz::robots_ch6::navigation_svg(&nav.micad, &nav.path, &f.robots_start, &f.steps, &obstacles, &title))?;
-        dir.write("micads.svg", ics_viz::robots_ch6::micad_svg(&nav.micad, &format!("MICaDs of edges {:?}", nav.micad.edges)))?;
+        dir.write(
+            "navigation.svg",
+            ics_viz::robots_ch6::navigation_svg(
+                &nav.micad,
+                &nav.path,
+                &f.robots_start,
+                &f.steps,
+                &obstacles,
+                &title,
+            ),
+        )?;
+        dir.write(
+            "micads.svg",
+            ics_viz::robots_ch6::micad_svg(
+                &nav.micad,
+                &format!("MICaDs of edges {:?}", nav.micad.edges),
+            ),
+        )?;
         let p = dir.commit()?;
         if !a.json {
             outln!("wrote {}/navigation.svg and micads.svg", p.display())?;

@@ -81,8 +81,15 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
     let secs = t0.elapsed().as_secs_f64();
     let report = PlanReport::new(&name, &p, obstacles.len(), secs);
     if let Some(dir) = svg {
-        let title = format!("{}: plan of {} steps", crate::text::printable(&name), p.steps.len());
-        dir.write("plan.svg", ics_viz::robots::plan_svg(&p, &obstacles, &title))?;
+        let title = format!(
+            "{}: plan of {} steps",
+            crate::text::printable(&name),
+            p.steps.len()
+        );
+        dir.write(
+            "plan.svg",
+            ics_viz::robots::plan_svg(&p, &obstacles, &title),
+        )?;
         let path = dir.commit()?;
         if !a.json {
             outln!("wrote {}/plan.svg", path.display())?;
@@ -91,7 +98,11 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
     if a.json {
         return crate::out::print_json("robots plan", &report);
     }
-    let arcs = p.steps.iter().filter(|s| matches!(s.motion, Motion::Arc { .. })).count();
+    let arcs = p
+        .steps
+        .iter()
+        .filter(|s| matches!(s.motion, Motion::Arc { .. }))
+        .count();
     outln!(
         "{}: {} steps ({} arcs, {} lines) with robots of radius {} on edges {:?}, {:.3} s",
         crate::text::printable(&name),
@@ -114,9 +125,17 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
         if obstacles.is_empty() {
             String::new()
         } else if p.path.is_empty() {
-            format!(", {} obstacles, {} potential-field iterations", obstacles.len(), p.iterations)
+            format!(
+                ", {} obstacles, {} potential-field iterations",
+                obstacles.len(),
+                p.iterations
+            )
         } else {
-            format!(", {} obstacles, global path of {} poses", obstacles.len(), p.path.len())
+            format!(
+                ", {} obstacles, global path of {} poses",
+                obstacles.len(),
+                p.path.len()
+            )
         }
     )?;
     for r in &report.roles {
