@@ -10,13 +10,42 @@ use schemars::{schema_for, Schema};
 /// `robots-plan`).
 pub fn all() -> Vec<(&'static str, Schema)> {
     vec![
-        ("part-show", schema_for!(Document<'static, crate::cmd::part::PartShow>)),
-        ("part-list", schema_for!(Document<'static, crate::cmd::part::PartList>)),
+        (
+            "part-show",
+            schema_for!(Document<'static, crate::cmd::part::PartShow>),
+        ),
+        (
+            "part-list",
+            schema_for!(Document<'static, crate::cmd::part::PartList>),
+        ),
         (
             "mobility",
             schema_for!(Document<'static, ics_core::mobility::MobilityReport>),
         ),
-        ("grasp", schema_for!(Document<'static, ics_gripper::GraspReport>)),
+        (
+            "grasp",
+            schema_for!(Document<'static, ics_gripper::GraspReport>),
+        ),
+        (
+            "robots-grasp",
+            schema_for!(Document<'static, ics_robots::report::GraspReport>),
+        ),
+        (
+            "robots-plan",
+            schema_for!(Document<'static, ics_robots::report::PlanReport>),
+        ),
+        (
+            "robots-micad",
+            schema_for!(Document<'static, ics_robots::report::MicadReport>),
+        ),
+        (
+            "robots-follow",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
+        (
+            "robots-navigate",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
     ]
 }
 

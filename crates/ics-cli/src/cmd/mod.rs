@@ -2,10 +2,10 @@
 
 pub mod bench;
 pub mod bench_fixture;
-pub mod bench_robots;
 pub mod bench_grasp;
 pub mod bench_load;
 pub mod bench_output;
+pub mod bench_robots;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
