@@ -157,7 +157,7 @@ fn demo_scene_navigation() {
         nav.stats
     );
     check_replay(&nav, &goal);
-    check_cage_and_obstacles(&nav, &obstacles, 6);
+    check_cage_and_obstacles(&nav, &obstacles, 1);
 }
 
 #[test]
@@ -180,6 +180,6 @@ fn slalom_navigation_from_several_starts() {
             nav.following.halvings
         );
         check_replay(&nav, &goal);
-        check_cage_and_obstacles(&nav, &obstacles, 25);
+        check_cage_and_obstacles(&nav, &obstacles, 4);
     }
 }
