@@ -27,8 +27,12 @@ pub struct PlanOptions {
     /// Obstacles (empty: plain rotate-then-translate).
     pub obstacles: Vec<ConvexPolygon>,
     /// Clearance kept from obstacles by the robots and by every caged pose
-    /// of the polygon; `None`: 1% of the polygon's diameter.
-    pub clearance: Option<Real>,
+    /// of the polygon: the larger of this (absolute) and
+    /// `relative_clearance` × the polygon's diameter.
+    pub clearance: Real,
+    /// The clearance as a fraction of the polygon's diameter (default 1%;
+    /// the former default, an absolute 1, made small parts fail).
+    pub relative_clearance: Real,
     /// How to move among obstacles.
     pub obstacle_planner: ObstaclePlanner,
     /// Potential-field iterations before giving up.
@@ -78,7 +82,8 @@ impl Default for PlanOptions {
             safety: 0.8,
             angle_fraction: 0.9,
             obstacles: Vec::new(),
-            clearance: None,
+            clearance: 0.0,
+            relative_clearance: 0.01,
             obstacle_planner: ObstaclePlanner::default(),
             max_iterations: 600,
             global: GlobalOptions::default(),
@@ -536,7 +541,9 @@ pub fn plan(
     let scene = Scene {
         obstacles: opts.obstacles.clone(),
     };
-    let clearance = opts.clearance.unwrap_or(0.01 * polygon.diameter());
+    let clearance = opts
+        .clearance
+        .max(opts.relative_clearance * polygon.diameter());
     if !(clearance.is_finite() && clearance >= 0.0) {
         return Err(RobotsError::InvalidParameter(
             "clearance must be finite and non-negative".into(),

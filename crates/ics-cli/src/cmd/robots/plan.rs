@@ -72,7 +72,12 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
         edges,
         safety: a.safety,
         obstacles: obstacles.clone(),
-        clearance: a.clearance,
+        clearance: a.clearance.unwrap_or(0.0),
+        relative_clearance: if a.clearance.is_some() {
+            0.0
+        } else {
+            PlanOptions::default().relative_clearance
+        },
         obstacle_planner: a.planner,
         ..Default::default()
     };
