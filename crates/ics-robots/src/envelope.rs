@@ -32,7 +32,7 @@
 
 use crate::grasp::GrownEdge;
 use ics_core::geometry::{convex_hull2, ConvexPolygon};
-use ics_core::math::{cross2, rotate2, wrap_angle, Point2, Pose2, Real, Vector2};
+use ics_core::math::{cross2, rotate2, Point2, Pose2, Real, Vector2};
 use ics_core::roots::{solve_cos_sin, TrigQuadratic};
 use std::f64::consts::PI;
 
@@ -737,9 +737,4 @@ pub fn lemma9_circle(
     let rhs = ics_core::math::Vector3::new(rows[0].1, rows[1].1, rows[2].1);
     let x = m.lu().solve(&rhs)?;
     Some((Point2::new(x[0], x[1]), x[2]))
-}
-
-/// The signed orientation difference `b − a` wrapped to (−π, π].
-pub fn angle_between(a: Real, b: Real) -> Real {
-    wrap_angle(b - a)
 }

@@ -351,3 +351,48 @@ fn bigger_discs_let_the_polygon_escape() {
     assert!(matches!(res, FloodResult::Escaped { .. }), "{res:?}");
     let _ = pose;
 }
+
+/// The triple-contact fallback (6.2), whose justification in the thesis is
+/// informal: robots inside its discs (radius δ/4 around the immobilizing
+/// placement) keep the polygon caged too.
+#[test]
+fn triple_contact_discs_cage_the_polygon() {
+    let mut rng = SplitMix64::new(61);
+    let mut found = 0;
+    for k in 0..40 {
+        if found >= 4 {
+            break;
+        }
+        let poly = random_polygon(&mut rng, if k % 2 == 0 { 3 } else { 5 });
+        let radius = rng.uniform(2.0, 12.0);
+        for t in all_micads(&poly, radius) {
+            let Ok(m) = t.micad else { continue };
+            if m.case != MicadCase::Triple || m.radius < 1e-3 * poly.diameter() {
+                continue;
+            }
+            found += 1;
+            let pose = Pose2::identity();
+            for _ in 0..2 {
+                let q: [Point2; 3] = std::array::from_fn(|i| {
+                    let (c, r) = m.disc_at(&pose, i);
+                    in_disc(&mut rng, &c, 0.85 * r)
+                });
+                let res = flood_fill(
+                    &Geometry::Model { lines: m.lines },
+                    &q,
+                    &pose,
+                    FloodMode::Possible,
+                    &flood_params(&m, 12.0),
+                );
+                assert!(
+                    matches!(res, FloodResult::Bounded { .. }),
+                    "{:?} ρ {}: {res:?}",
+                    m.edges,
+                    m.radius
+                );
+            }
+            break;
+        }
+    }
+    assert!(found >= 2, "{found} triple-contact cases");
+}
