@@ -26,6 +26,34 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             "grasp",
             schema_for!(Document<'static, ics_gripper::GraspReport>),
         ),
+        (
+            "robots-grasp",
+            schema_for!(Document<'static, ics_robots::report::GraspReport>),
+        ),
+        (
+            "robots-plan",
+            schema_for!(Document<'static, ics_robots::report::PlanReport>),
+        ),
+        (
+            "robots-micad",
+            schema_for!(Document<'static, ics_robots::report::MicadReport>),
+        ),
+        (
+            "robots-follow",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
+        (
+            "robots-navigate",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
+        (
+            "jamming",
+            schema_for!(Document<'static, ics_friction::report::JammingReport>),
+        ),
+        (
+            "jamming-four-robots",
+            schema_for!(Document<'static, ics_friction::report::FourRobotReport>),
+        ),
     ];
     for (name, s) in v.iter_mut() {
         pin_command(name, s);

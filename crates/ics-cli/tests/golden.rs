@@ -1,4 +1,4 @@
-//! Golden cases under data/cases/ch3..ch5, run through the CLI: each file
+//! Golden cases under data/cases/ch3..ch7, run through the CLI: each file
 //! names an `ics` command and the values its JSON must contain (dotted
 //! paths, array indices as numbers), and says where the values come from
 //! (`"source": "thesis"` or `"snapshot"` of this implementation).
@@ -9,11 +9,12 @@ use common::*;
 #[test]
 fn golden_cases_reproduce() {
     let mut n = 0;
-    for ch in ["ch3", "ch4", "ch5"] {
+    for ch in ["ch3", "ch4", "ch5", "ch6", "ch7"] {
         let dir = repo().join("data/cases").join(ch);
         let mut files: Vec<_> = std::fs::read_dir(&dir)
             .unwrap()
             .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "json"))
             .collect();
         files.sort();
         for f in files {
@@ -34,7 +35,9 @@ fn golden_cases_reproduce() {
             );
             let out = json_of(&ics(&args));
             let tol = case["tolerance"].as_f64().unwrap_or(0.0);
-            for (path, want) in case["expect"].as_object().unwrap() {
+            let empty = serde_json::Map::new();
+            let texts = case["expect_text"].as_object().unwrap_or(&empty);
+            for (path, want) in case["expect"].as_object().unwrap().iter().chain(texts) {
                 let mut v = &out;
                 for key in path.split('.') {
                     v = match key.parse::<usize>() {
@@ -42,13 +45,19 @@ fn golden_cases_reproduce() {
                         Err(_) => &v[key],
                     };
                 }
-                let (got, want) = (v.as_f64(), want.as_f64().unwrap());
-                let got = got.unwrap_or_else(|| panic!("{}: {path} missing", f.display()));
-                assert!(
-                    (got - want).abs() <= tol * want.abs().max(1.0),
-                    "{}: {path} = {got}, expected {want}",
-                    f.display()
-                );
+                if let Some(w) = want.as_str() {
+                    assert_eq!(v.as_str(), Some(w), "{}: {path}", f.display());
+                } else {
+                    let want = want.as_f64().unwrap();
+                    let got = v
+                        .as_f64()
+                        .unwrap_or_else(|| panic!("{}: {path} missing", f.display()));
+                    assert!(
+                        (got - want).abs() <= tol * want.abs().max(1.0),
+                        "{}: {path} = {got}, expected {want}",
+                        f.display()
+                    );
+                }
                 n += 1;
             }
         }

@@ -16,15 +16,23 @@
 //!   independently of the closed forms.
 
 pub mod cage;
+pub mod clearance;
+pub mod envelope;
 pub mod error;
 pub mod flood;
+pub mod follow;
+pub mod global;
 pub mod grasp;
+pub mod micad;
 pub mod motion;
+pub mod navigate;
 pub mod obstacles;
 pub mod planner;
+pub mod report;
+pub mod scenes;
 
 pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, CaptureTriangle};
 pub use error::RobotsError;
 pub use grasp::{immobilizing_grasp, Grasp};
 pub use motion::{Motion, Step};
-pub use planner::{plan, PlanOptions, RobotPlan};
+pub use planner::{plan, ObstaclePlanner, PlanOptions, RobotPlan};

@@ -19,6 +19,7 @@ pub mod friction;
 pub mod gripper;
 mod plot;
 pub mod robots;
+pub mod robots_ch6;
 mod solid;
 mod svg;
 

@@ -6,6 +6,7 @@ pub mod bench_grasp;
 pub mod bench_jamming;
 pub mod bench_load;
 pub mod bench_output;
+pub mod bench_robots;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
