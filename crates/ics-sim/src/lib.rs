@@ -1,3 +1,16 @@
 //! # ics-sim
 //!
-//! Physics-based checks of the planners' guarantees (simulation of grasps and pushes). See the project README for the status.
+//! Physics checks of the planners' guarantees with rapier (rapier3d-f64 for
+//! the gripper, rapier2d-f64 for the disc robots): the driven elements are
+//! kinematic bodies that follow the planned motions, the part is dynamic,
+//! contacts are frictionless unless a coefficient is given, and everything
+//! moves quasi-statically ([`EngineSettings`]). See docs/theory.md,
+//! "Physics checks".
+
+pub mod closing;
+mod convert;
+pub mod gripper;
+pub mod sample;
+pub mod settings;
+
+pub use settings::EngineSettings;
