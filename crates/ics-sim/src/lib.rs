@@ -8,8 +8,11 @@
 //! "Physics checks".
 
 pub mod closing;
+pub mod robot_plan;
+pub mod robots;
 mod convert;
 pub mod gripper;
+pub mod input;
 pub mod sample;
 pub mod settings;
 

@@ -42,3 +42,25 @@ fn experiment() {
     }
     println!("{ok}/{n} in {:.2}s", t.elapsed().as_secs_f64());
 }
+
+#[test]
+#[ignore]
+fn robots_experiment() {
+    use ics_core::math::Pose2;
+    use ics_sim::robot_plan::{execute, nominal, perturb, RobotPlanInput};
+    let tri = ics_core::shapes::equilateral_triangle(125.0);
+    let p = ics_robots::plan(&tri, 31.0, Pose2::identity(), Pose2::new(300.0, 100.0, 1.0), &ics_robots::PlanOptions::default()).unwrap();
+    let input = RobotPlanInput::from_plan(&tri, &p, &[]);
+    let settings = EngineSettings::default();
+    let n: usize = std::env::var("N").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
+    let mut rng = SplitMix64::new(5);
+    println!("plan steps {}", p.steps.len());
+    for k in 0..n {
+        let pert = if k == 0 { nominal(&input) } else { perturb(&input, &mut rng) };
+        let t = std::time::Instant::now();
+        let r = execute(&input, &settings, 0.0, &pert, 0);
+        let wmax = r.waypoints.iter().map(|w| w.rotation_error).fold(0.0, f64::max);
+        let wpmax = r.waypoints.iter().map(|w| w.position_error).fold(0.0, f64::max);
+        println!("{k}: pos {:.2e} rot {:.2e} wp {:.2e}/{:.2e} cage {:.2e} @{} pen {:.2e} steps {} {:.2}s", r.position_error, r.rotation_error, wpmax, wmax, r.min_cage_margin, r.min_cage_step, r.max_penetration, r.steps, t.elapsed().as_secs_f64());
+    }
+}
