@@ -187,6 +187,7 @@ pub fn run_in_hand(
     settings: &EngineSettings,
     friction: Real,
     plan: &[PinSetting],
+    start: Option<(Real, Real, Real)>,
     trace_every: usize,
 ) -> Vec<InHandStep> {
     let mut out = Vec::new();
@@ -195,19 +196,26 @@ pub fn run_in_hand(
     };
     let squeeze = settings.squeeze * part.diameter();
     let d0 = first.delta0(params) - squeeze;
-    let mut w = GripperWorld::new(part, params, *settings, friction, &first.planned, first, d0);
     let reader0 = FaceReader::new(part, first.bottom_face);
+    // The start: immobilized at the first node, or anywhere in its V(δ*)
+    // with the jaws at δ*, closed onto the first node.
+    let (pose, d_start, near) = match start {
+        Some((x, y, th)) => (reader0.pose(x, y, th), first.delta_star(params), th),
+        None => (first.planned, d0, first.ics.theta0),
+    };
+    let mut w = GripperWorld::new(part, params, *settings, friction, &pose, first, d_start);
     let mut watch = Watch {
         reader: &reader0,
         setting: first,
         params,
-        near: first.ics.theta0,
+        near,
         min_clearance: Real::INFINITY,
         max_tilt: 0.0,
         trace: Vec::new(),
         every: trace_every,
         count: 0,
     };
+    w.drive(first, d_start, d0, &mut |w, d| watch.see(w, d));
     w.settle(first, d0, &mut |w, d| watch.see(w, d));
     let r = finish(part, &w, first, d0, watch);
     out.push(InHandStep {

@@ -272,7 +272,12 @@ impl<'a> GripperWorld<'a> {
     }
 
     /// Hold the jaws of `setting` at `delta` for the settle time.
-    pub fn settle(&mut self, setting: &PinSetting, delta: Real, observe: &mut dyn FnMut(&Self, Real)) {
+    pub fn settle(
+        &mut self,
+        setting: &PinSetting,
+        delta: Real,
+        observe: &mut dyn FnMut(&Self, Real),
+    ) {
         let n = (self.settings.settle / self.settings.dt).ceil() as usize;
         let tips = setting.tips(self.params, delta);
         for _ in 0..n {
@@ -290,11 +295,7 @@ impl<'a> GripperWorld<'a> {
             .iter()
             .map(|t| self.params.pin_radius - placed.signed_distance(t))
             .fold(0.0, Real::max);
-        let plate = placed
-            .vertices()
-            .iter()
-            .map(|v| -v.z)
-            .fold(0.0, Real::max);
+        let plate = placed.vertices().iter().map(|v| -v.z).fold(0.0, Real::max);
         Penetration { pins, plate }
     }
 

@@ -194,7 +194,9 @@ fn pose3(v: &Value, ctx: &str) -> Result<Pose3, InputError> {
 /// recomputed from the part and the gripper and matched by bottom face,
 /// pin faces and pins. Returns `(index in the file, setting)`; grasps
 /// whose δ* is null are skipped.
-pub fn grasps(v: &Value) -> Result<(ConvexPolyhedron, GripperParams, Vec<(usize, PinSetting)>), InputError> {
+pub fn grasps(
+    v: &Value,
+) -> Result<(ConvexPolyhedron, GripperParams, Vec<(usize, PinSetting)>), InputError> {
     let part = polyhedron(v)?;
     let params = gripper(v)?;
     let list = array(get(v, "grasps", "result")?, "grasps")?;
@@ -256,7 +258,9 @@ pub fn grasps(v: &Value) -> Result<(ConvexPolyhedron, GripperParams, Vec<(usize,
 
 /// The plan of an `ics manipulate` result: one setting per entry, the
 /// first being the start node.
-pub fn in_hand_plan(v: &Value) -> Result<(ConvexPolyhedron, GripperParams, Vec<PinSetting>), InputError> {
+pub fn in_hand_plan(
+    v: &Value,
+) -> Result<(ConvexPolyhedron, GripperParams, Vec<PinSetting>), InputError> {
     let part = polyhedron(v)?;
     let params = gripper(v)?;
     let plan = get(v, "plan", "result")?;
@@ -341,7 +345,10 @@ fn robots_err(e: RobotsError) -> InputError {
 /// (an array of `{"vertices": [...]}`) when present, else from `extra`
 /// (the `--obstacles` file of the plan); a plan that counts obstacles but
 /// comes with none is refused.
-pub fn robot_plan(v: &Value, extra: Option<Vec<ConvexPolygon>>) -> Result<RobotPlanInput, InputError> {
+pub fn robot_plan(
+    v: &Value,
+    extra: Option<Vec<ConvexPolygon>>,
+) -> Result<RobotPlanInput, InputError> {
     let polygon = polygon_of(get(v, "polygon", "result")?, "polygon")?;
     let radius = field(v, "robot_radius", "result")?;
     let e = array(get(v, "edges", "result")?, "edges")?;
@@ -381,7 +388,10 @@ pub fn robot_plan(v: &Value, extra: Option<Vec<ConvexPolygon>>) -> Result<RobotP
         return bad("robots_start differs from the grasp recomputed from the polygon, radius, edges and start");
     }
     let mut steps = Vec::new();
-    for (k, s) in array(get(v, "steps", "result")?, "steps")?.iter().enumerate() {
+    for (k, s) in array(get(v, "steps", "result")?, "steps")?
+        .iter()
+        .enumerate()
+    {
         let ctx = format!("steps[{k}]");
         let robot = uint(s, "robot", &ctx)?;
         if robot > 2 {
@@ -401,7 +411,11 @@ pub fn robot_plan(v: &Value, extra: Option<Vec<ConvexPolygon>>) -> Result<RobotP
             motion,
             from: point2(get(s, "from", &ctx)?, &ctx)?,
             to: point2(get(s, "to", &ctx)?, &ctx)?,
-            pose_after: if pa.is_null() { None } else { Some(pose2(pa, &ctx)?) },
+            pose_after: if pa.is_null() {
+                None
+            } else {
+                Some(pose2(pa, &ctx)?)
+            },
         });
     }
     let final_pose = pose2(get(v, "final_pose", "result")?, "final_pose")?;

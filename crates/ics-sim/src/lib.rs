@@ -8,12 +8,18 @@
 //! "Physics checks".
 
 pub mod closing;
-pub mod robot_plan;
-pub mod robots;
 mod convert;
+pub mod friction;
 pub mod gripper;
 pub mod input;
+pub mod report;
+pub mod robot_plan;
+pub mod robots;
+pub mod run;
 pub mod sample;
 pub mod settings;
+
+pub use report::SimReport;
+pub use run::{simulate, SimOptions};
 
 pub use settings::EngineSettings;

@@ -60,9 +60,18 @@ pub fn read_cage(lines: &[GrownEdge; 3], q: &[Point2; 3], pose: &Pose2) -> CageR
 }
 
 /// The vertex of T(θ) where robots i and j both touch their edge lines.
-fn vertex(lines: &[GrownEdge; 3], q: &[Point2; 3], theta: Real, i: usize, j: usize) -> Option<Point2> {
+fn vertex(
+    lines: &[GrownEdge; 3],
+    q: &[Point2; 3],
+    theta: Real,
+    i: usize,
+    j: usize,
+) -> Option<Point2> {
     // N·(q − t) = g  ⇔  N·t = N·q − g.
-    let (ni, nj) = (rotate(&lines[i].normal, theta), rotate(&lines[j].normal, theta));
+    let (ni, nj) = (
+        rotate(&lines[i].normal, theta),
+        rotate(&lines[j].normal, theta),
+    );
     let (bi, bj) = (
         ni.dot(&q[i].coords) - lines[i].offset,
         nj.dot(&q[j].coords) - lines[j].offset,

@@ -13,7 +13,12 @@ fn experiment() {
     let set = enumerate_grasps(&part, &params, Pruning::Full, &|_| {}).unwrap();
     let mut rng = SplitMix64::new(1);
     let mut settings = EngineSettings::default();
-    let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+    let env = |k: &str, d: f64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
     settings.contact_frequency = env("F", settings.contact_frequency);
     settings.contact_damping = env("Z", settings.contact_damping);
     settings.gravity = env("G", settings.gravity);
@@ -31,14 +36,25 @@ fn experiment() {
         let gi = rng.int(0, set.grasps.len() as i64 - 1) as usize;
         let g = &set.grasps[gi];
         let ics = GraspIcs::new(&part, g, &params).unwrap();
-        let s = PinSetting { bottom_face: g.bottom_face, pins: g.pins, ics: ics.clone(), shift: nalgebra::Vector2::zeros(), lift: 0, planned: ics_core::math::Pose3::new(g.rotation, g.translation) };
+        let s = PinSetting {
+            bottom_face: g.bottom_face,
+            pins: g.pins,
+            ics: ics.clone(),
+            shift: nalgebra::Vector2::zeros(),
+            lift: 0,
+            planned: ics_core::math::Pose3::new(g.rotation, g.translation),
+        };
         let (lo, hi) = ics.theta_range;
         let mut sm = SliceSampler::new(lo, hi, |th| ics_slice(&ics, ics.delta_star, th));
         let (p, th) = sm.sample(&mut rng).unwrap();
         let r = close_on(&part, &params, &settings, 0.0, &s, (p.x, p.y, th), 0);
-        if r.success(&acc) { ok += 1; }
-        if std::env::var("Q").is_err() { println!("{k} grasp {gi} d*-d0 {:.3} range {:.3} start ({:.3},{:.3},{:.3}) vs ({:.3},{:.3},{:.3}): pos {:.2e} rot {:.2e} minC {:.2e} tilt {:.2e} pen {:.2e}/{:.2e} steps {}",
-            ics.delta_star-ics.delta0, hi-lo, p.x, p.y, th, g.object_xy[0], g.object_xy[1], g.theta, r.position_error, r.rotation_error, r.min_clearance, r.max_tilt, r.penetration.pins, r.penetration.plate, r.steps); }
+        if r.success(&acc) {
+            ok += 1;
+        }
+        if std::env::var("Q").is_err() {
+            println!("{k} grasp {gi} d*-d0 {:.3} range {:.3} start ({:.3},{:.3},{:.3}) vs ({:.3},{:.3},{:.3}): pos {:.2e} rot {:.2e} minC {:.2e} tilt {:.2e} pen {:.2e}/{:.2e} steps {}",
+            ics.delta_star-ics.delta0, hi-lo, p.x, p.y, th, g.object_xy[0], g.object_xy[1], g.theta, r.position_error, r.rotation_error, r.min_clearance, r.max_tilt, r.penetration.pins, r.penetration.plate, r.steps);
+        }
     }
     println!("{ok}/{n} in {:.2}s", t.elapsed().as_secs_f64());
 }
@@ -49,18 +65,87 @@ fn robots_experiment() {
     use ics_core::math::Pose2;
     use ics_sim::robot_plan::{execute, nominal, perturb, RobotPlanInput};
     let tri = ics_core::shapes::equilateral_triangle(125.0);
-    let p = ics_robots::plan(&tri, 31.0, Pose2::identity(), Pose2::new(300.0, 100.0, 1.0), &ics_robots::PlanOptions::default()).unwrap();
+    let p = ics_robots::plan(
+        &tri,
+        31.0,
+        Pose2::identity(),
+        Pose2::new(300.0, 100.0, 1.0),
+        &ics_robots::PlanOptions::default(),
+    )
+    .unwrap();
     let input = RobotPlanInput::from_plan(&tri, &p, &[]);
     let settings = EngineSettings::default();
-    let n: usize = std::env::var("N").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
+    let n: usize = std::env::var("N")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(5);
     let mut rng = SplitMix64::new(5);
     println!("plan steps {}", p.steps.len());
     for k in 0..n {
-        let pert = if k == 0 { nominal(&input) } else { perturb(&input, &mut rng) };
+        let pert = if k == 0 {
+            nominal(&input)
+        } else {
+            perturb(&input, &mut rng)
+        };
         let t = std::time::Instant::now();
         let r = execute(&input, &settings, 0.0, &pert, 0);
-        let wmax = r.waypoints.iter().map(|w| w.rotation_error).fold(0.0, f64::max);
-        let wpmax = r.waypoints.iter().map(|w| w.position_error).fold(0.0, f64::max);
+        let wmax = r
+            .waypoints
+            .iter()
+            .map(|w| w.rotation_error)
+            .fold(0.0, f64::max);
+        let wpmax = r
+            .waypoints
+            .iter()
+            .map(|w| w.position_error)
+            .fold(0.0, f64::max);
         println!("{k}: pos {:.2e} rot {:.2e} wp {:.2e}/{:.2e} cage {:.2e} @{} pen {:.2e} steps {} {:.2}s", r.position_error, r.rotation_error, wpmax, wmax, r.min_cage_margin, r.min_cage_step, r.max_penetration, r.steps, t.elapsed().as_secs_f64());
+    }
+}
+
+#[test]
+#[ignore]
+fn friction_experiment() {
+    use ics_core::math::Pose2;
+    use ics_sim::friction::{lp_jamming_range, push, PushSetup};
+    let tri = ics_core::shapes::equilateral_triangle(125.0);
+    let g = ics_robots::immobilizing_grasp(&tri, 31.0, [0, 1, 2], Pose2::identity()).unwrap();
+    let a = ics_robots::analyze_cage(&g, -g.world_normal(0)).unwrap();
+    let mu: f64 = std::env::var("MU")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0.3);
+    let s = PushSetup {
+        grasp: g.clone(),
+        direction: a.direction,
+        delta: 0.8 * a.capture_delta,
+    };
+    let range = lp_jamming_range(&s, mu, 1.0, 200);
+    println!("range {:?} cage range {:?}", range, a.range_at(s.delta));
+    let settings = EngineSettings::default();
+    let acc = Acceptance::default();
+    let r = a.range_at(s.delta).unwrap();
+    for k in 0..12 {
+        let th = r[0] + (r[1] - r[0]) * (k as f64 + 0.5) / 12.0;
+        let q = a.robots_at(s.delta);
+        let Some(t) = ics_sim::robots::cage_slice(&g.lines, &q, th) else {
+            continue;
+        };
+        let c = (t[0].coords + t[1].coords + t[2].coords) / 3.0;
+        let start = Pose2 {
+            theta: th,
+            translation: c,
+        };
+        let p = push(&s, &settings, mu, &start, &acc);
+        println!(
+            "th {:.4} three {:?} -> {:?} pos {:.2e} rot {:.2e} cage {:.2e} t {:.2}",
+            th,
+            p.three_contact_theta,
+            p.outcome,
+            p.position_error,
+            p.rotation_error,
+            p.min_cage_margin,
+            p.sim_seconds
+        );
     }
 }

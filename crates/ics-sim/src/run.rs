@@ -1,0 +1,559 @@
+//! `simulate`: read a planner's result, run the matching scenario many
+//! times, and summarise.
+
+use crate::closing::{close_on, run_in_hand, Acceptance};
+use crate::friction::{lp_jamming_range, push, JamRange, PushOutcome, PushSetup};
+use crate::gripper::PinSetting;
+use crate::input::{self, InputError, Kind};
+use crate::report::{EngineReport, JamTable, Quantiles, RunRecord, Scenario, SimReport, Trace};
+use crate::robot_plan::{execute, nominal, perturb, RobotPlanInput};
+use crate::robots::{cage_slice, enclosure_margin};
+use crate::sample::{ics_slice, SliceSampler};
+use crate::settings::EngineSettings;
+use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
+use ics_core::math::{Pose2, Real};
+use ics_core::rng::SplitMix64;
+use ics_gripper::GripperParams;
+use rayon::prelude::*;
+use serde_json::Value;
+use std::time::Instant;
+
+/// Options of a simulation.
+#[derive(Clone, Debug)]
+pub struct SimOptions {
+    /// Runs (the first is the nominal execution for plans).
+    pub samples: usize,
+    /// Robot/pin–part Coulomb coefficient; `Some` on a robots plan runs the
+    /// push grasps of ch. 7.
+    pub friction: Option<Real>,
+    /// Master seed.
+    pub seed: u64,
+    /// Run only the run with this run seed (from a report's `seed`).
+    pub replay: Option<u64>,
+    /// Engine settings.
+    pub settings: EngineSettings,
+    /// Success criteria.
+    pub acceptance: Acceptance,
+    /// Keep the trajectories of this many runs.
+    pub traces: usize,
+    /// Obstacles of a robots plan whose JSON does not list them.
+    pub obstacles: Option<Vec<ConvexPolygon>>,
+    /// A predicted jamming range (from the friction library); `None` uses
+    /// the brute-force LP scan.
+    pub jam_range: Option<JamRange>,
+    /// Called after each finished run with (done, total).
+    pub progress: Option<fn(usize, usize)>,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        SimOptions {
+            samples: 200,
+            friction: None,
+            seed: 1,
+            replay: None,
+            settings: EngineSettings::default(),
+            acceptance: Acceptance::default(),
+            traces: 4,
+            obstacles: None,
+            jam_range: None,
+            progress: None,
+        }
+    }
+}
+
+/// The seed of run `i` (SplitMix64 of the master seed and the index).
+pub fn run_seed(seed: u64, i: usize) -> u64 {
+    SplitMix64::new(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)).next_u64()
+}
+
+fn seeds(o: &SimOptions) -> Vec<(usize, u64)> {
+    match o.replay {
+        Some(s) => vec![(0, s)],
+        None => (0..o.samples).map(|i| (i, run_seed(o.seed, i))).collect(),
+    }
+}
+
+/// Simulate the planner result `v` (its JSON).
+pub fn simulate(v: &Value, o: &SimOptions) -> Result<SimReport, InputError> {
+    let kind = input::detect(v)?;
+    let t = Instant::now();
+    let mut r =
+        match kind {
+            Kind::Grasp => {
+                let (part, params, settings) = input::grasps(v)?;
+                gripper_closing(&part, &params, &settings, o)
+            }
+            Kind::Manipulate => {
+                let (part, params, plan) = input::in_hand_plan(v)?;
+                in_hand(&part, &params, &plan, o)
+            }
+            Kind::RobotsPlan => {
+                let p = input::robot_plan(v, o.obstacles.clone())?;
+                match o.friction {
+                    Some(mu) if mu > 0.0 => push_grasps(&p, mu, o),
+                    _ => robots_plan(&p, o),
+                }
+            }
+            Kind::RobotsNavigate => return Err(InputError(
+                "`ics robots navigate` results are not supported yet (the command is not on main)"
+                    .into(),
+            )),
+        };
+    r.input = kind.name().into();
+    r.seconds = t.elapsed().as_secs_f64();
+    Ok(r)
+}
+
+fn tick(o: &SimOptions, done: &std::sync::atomic::AtomicUsize, total: usize) {
+    let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+    if let Some(f) = o.progress {
+        f(n, total);
+    }
+}
+
+fn summarise(
+    scenario: Scenario,
+    engine: EngineReport,
+    o: &SimOptions,
+    records: Vec<RunRecord>,
+) -> SimReport {
+    let runs = records.len();
+    let successes = records.iter().filter(|r| r.success).count();
+    let pe: Vec<Real> = records.iter().map(|r| r.position_error).collect();
+    let re: Vec<Real> = records.iter().map(|r| r.rotation_error).collect();
+    SimReport {
+        input: String::new(),
+        scenario,
+        seed: o.seed,
+        samples: o.samples,
+        friction: o.friction.unwrap_or(0.0),
+        engine,
+        acceptance: o.acceptance,
+        runs,
+        successes,
+        success_rate: if runs > 0 {
+            successes as Real / runs as Real
+        } else {
+            0.0
+        },
+        left_region: records.iter().filter(|r| !r.stayed).count(),
+        touched_obstacle: records
+            .iter()
+            .filter(|r| r.obstacle_distance.is_some_and(|d| d <= 0.0))
+            .count(),
+        position_error: Quantiles::of(&pe),
+        rotation_error: Quantiles::of(&re),
+        jam_table: None,
+        in_hand_steps: None,
+        failures: records
+            .iter()
+            .filter(|r| !r.success || !r.stayed || r.obstacle_distance.is_some_and(|d| d <= 0.0))
+            .cloned()
+            .collect(),
+        records,
+        traces: Vec::new(),
+        seconds: 0.0,
+    }
+}
+
+fn engine3(settings: &EngineSettings, scale: Real, pen: Real) -> EngineReport {
+    EngineReport {
+        engine: "rapier3d-f64 0.36.1".into(),
+        settings: *settings,
+        scale,
+        allowed_linear_error: settings.allowed_linear_error * scale,
+        prediction_distance: settings.prediction_distance * scale,
+        measured_penetration: pen,
+    }
+}
+
+fn engine2(settings: &EngineSettings, scale: Real, pen: Real) -> EngineReport {
+    EngineReport {
+        engine: "rapier2d-f64 0.36.1".into(),
+        ..engine3(settings, scale, pen)
+    }
+}
+
+/// A uniform start in V(δ*) of `s`.
+pub fn sample_start(s: &PinSetting, rng: &mut SplitMix64) -> Option<(Real, Real, Real)> {
+    let ics = &s.ics;
+    let (lo, hi) = ics.theta_range;
+    let mut sm = SliceSampler::new(lo, hi, |th| ics_slice(ics, ics.delta_star, th));
+    sm.sample(rng)
+        .map(|(p, th)| (p.x + s.shift.x, p.y + s.shift.y, th))
+}
+
+fn gripper_closing(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    settings: &[(usize, PinSetting)],
+    o: &SimOptions,
+) -> SimReport {
+    let jobs = seeds(o);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mu = o.friction.unwrap_or(0.0);
+    let acc = o.acceptance;
+    let out: Vec<(RunRecord, Option<Trace>, Real)> = jobs
+        .par_iter()
+        .filter_map(|&(i, seed)| {
+            let mut rng = SplitMix64::new(seed);
+            let k = rng.int(0, settings.len() as i64 - 1) as usize;
+            let (gi, s) = &settings[k];
+            let start = sample_start(s, &mut rng)?;
+            let every = if i < o.traces { 4 } else { 0 };
+            let c = close_on(part, params, &o.settings, mu, s, start, every);
+            tick(o, &done, jobs.len());
+            let rec = RunRecord {
+                run: i,
+                seed,
+                grasp: Some(*gi),
+                start: [start.0, start.1, start.2],
+                robot0: None,
+                position_error: c.position_error,
+                rotation_error: c.rotation_error,
+                region_margin: c.min_clearance,
+                obstacle_distance: None,
+                success: c.success(&acc),
+                stayed: c.stayed(&acc),
+                push: None,
+                three_contact_theta: None,
+                final_theta: Some(c.final_config.theta),
+                sim_seconds: c.sim_seconds,
+            };
+            let pen = c.penetration.pins.max(c.penetration.plate);
+            let tr = (every > 0).then(|| Trace::Gripper {
+                run: i,
+                grasp: *gi,
+                points: c.trace,
+            });
+            Some((rec, tr, pen))
+        })
+        .collect();
+    let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
+    let mut traces = Vec::new();
+    let mut records = Vec::new();
+    for (r, t, _) in out {
+        records.push(r);
+        traces.extend(t);
+    }
+    let mut rep = summarise(
+        Scenario::GripperClosing,
+        engine3(&o.settings, part.diameter(), pen),
+        o,
+        records,
+    );
+    rep.traces = traces;
+    rep
+}
+
+fn in_hand(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    plan: &[PinSetting],
+    o: &SimOptions,
+) -> SimReport {
+    let jobs = seeds(o);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mu = o.friction.unwrap_or(0.0);
+    let acc = o.acceptance;
+    let out: Vec<_> = jobs
+        .par_iter()
+        .map(|&(i, seed)| {
+            let mut rng = SplitMix64::new(seed);
+            // Run 0 starts immobilized at the first node; the others
+            // anywhere in its maximum ICS region.
+            let first = &plan[0];
+            let start = if i == 0 && o.replay.is_none() {
+                None
+            } else {
+                sample_start(first, &mut rng)
+            };
+            let every = if i < o.traces { 4 } else { 0 };
+            let steps = run_in_hand(part, params, &o.settings, mu, plan, start, every);
+            tick(o, &done, jobs.len());
+            let pe = steps
+                .iter()
+                .map(|s| s.closing.position_error)
+                .fold(0.0, Real::max);
+            let re = steps
+                .iter()
+                .map(|s| s.closing.rotation_error)
+                .fold(0.0, Real::max);
+            let margin = steps
+                .iter()
+                .map(|s| s.closing.min_clearance.min(s.entry_clearance))
+                .fold(Real::INFINITY, Real::min);
+            let pen = steps
+                .iter()
+                .map(|s| s.closing.penetration.pins.max(s.closing.penetration.plate))
+                .fold(0.0, Real::max);
+            let ok = steps.iter().all(|s| s.closing.success(&acc));
+            let stayed = margin >= -acc.region;
+            let s0 = start.unwrap_or_else(|| {
+                let c = crate::gripper::FaceReader::new(part, first.bottom_face)
+                    .read(&first.planned, first.ics.theta0);
+                (c.x, c.y, c.theta)
+            });
+            let rec = RunRecord {
+                run: i,
+                seed,
+                grasp: None,
+                start: [s0.0, s0.1, s0.2],
+                robot0: None,
+                position_error: pe,
+                rotation_error: re,
+                region_margin: margin,
+                obstacle_distance: None,
+                success: ok,
+                stayed,
+                push: None,
+                three_contact_theta: None,
+                final_theta: steps.last().map(|s| s.closing.final_config.theta),
+                sim_seconds: steps.iter().map(|s| s.closing.sim_seconds).sum(),
+            };
+            (rec, steps, pen)
+        })
+        .collect();
+    let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
+    let mut records = Vec::new();
+    let mut nominal_steps = None;
+    let mut traces = Vec::new();
+    for (r, mut steps, _) in out {
+        if r.run < o.traces {
+            traces.push(Trace::Gripper {
+                run: r.run,
+                grasp: 0,
+                points: steps.iter().flat_map(|s| s.closing.trace.clone()).collect(),
+            });
+        }
+        if r.run == 0 {
+            for s in &mut steps {
+                s.closing.trace.clear();
+            }
+            nominal_steps = Some(steps);
+        }
+        records.push(r);
+    }
+    let mut rep = summarise(
+        Scenario::InHandPlan,
+        engine3(&o.settings, part.diameter(), pen),
+        o,
+        records,
+    );
+    rep.in_hand_steps = nominal_steps;
+    rep.traces = traces;
+    rep
+}
+
+fn robots_plan(p: &RobotPlanInput, o: &SimOptions) -> SimReport {
+    let jobs = seeds(o);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mu = o.friction.unwrap_or(0.0);
+    let acc = o.acceptance;
+    let scale = p.polygon.diameter() + 2.0 * p.radius;
+    let out: Vec<_> = jobs
+        .par_iter()
+        .map(|&(i, seed)| {
+            let mut rng = SplitMix64::new(seed);
+            let pert = if i == 0 && o.replay.is_none() {
+                nominal(p)
+            } else {
+                perturb(p, &mut rng)
+            };
+            let every = if i < o.traces { 40 } else { 0 };
+            let r = execute(p, &o.settings, mu, &pert, every);
+            tick(o, &done, jobs.len());
+            let pe = r
+                .waypoints
+                .iter()
+                .map(|w| w.position_error)
+                .fold(r.position_error, Real::max);
+            let re = r
+                .waypoints
+                .iter()
+                .map(|w| w.rotation_error)
+                .fold(r.rotation_error, Real::max);
+            let od = (!p.obstacles.is_empty()).then_some(r.min_obstacle_distance);
+            let rec = RunRecord {
+                run: i,
+                seed,
+                grasp: None,
+                start: [
+                    pert.start_pose.translation.x,
+                    pert.start_pose.translation.y,
+                    pert.start_pose.theta,
+                ],
+                robot0: Some([pert.robot0.x, pert.robot0.y]),
+                position_error: pe,
+                rotation_error: re,
+                region_margin: r.min_cage_margin,
+                obstacle_distance: od,
+                success: pe <= acc.position && re <= acc.rotation,
+                stayed: r.min_cage_margin >= -acc.region,
+                push: None,
+                three_contact_theta: None,
+                final_theta: Some(r.final_pose.theta),
+                sim_seconds: r.sim_seconds,
+            };
+            let tr = (every > 0).then(|| Trace::Robots {
+                run: i,
+                points: r.trace,
+            });
+            (rec, tr, r.max_penetration)
+        })
+        .collect();
+    let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
+    let mut traces = Vec::new();
+    let mut records = Vec::new();
+    for (r, t, _) in out {
+        records.push(r);
+        traces.extend(t);
+    }
+    let mut rep = summarise(
+        Scenario::RobotsPlan,
+        engine2(&o.settings, scale, pen),
+        o,
+        records,
+    );
+    rep.traces = traces;
+    rep
+}
+
+/// The push of a robots plan: robot 0's first step, from its planning
+/// opening.
+pub fn push_setup(p: &RobotPlanInput) -> PushSetup {
+    let a = &p.caps.roles[0].analysis;
+    PushSetup {
+        grasp: p.grasp.clone(),
+        direction: p.grasp.pose.apply_vector(&a.direction),
+        delta: p.caps.roles[0].plan_delta,
+    }
+}
+
+fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions) -> SimReport {
+    let setup = push_setup(p);
+    let role = &p.caps.roles[0];
+    let th0 = p.grasp.pose.theta;
+    let range = role
+        .analysis
+        .range_at(setup.delta)
+        .map(|r| {
+            [
+                r[0] - role.analysis.theta0() + th0,
+                r[1] - role.analysis.theta0() + th0,
+            ]
+        })
+        .unwrap_or([th0 - 0.5, th0 + 0.5]);
+    let predicted = o.jam_range.clone().or_else(|| {
+        lp_jamming_range(&setup, mu, (range[1] - range[0]).max(0.1), 400).or(Some(JamRange {
+            lo: th0,
+            hi: th0,
+            source: "lp scan (ics-sim): no equilibrium away from θ₀".into(),
+        }))
+    });
+    let mut q = p.grasp.robots();
+    q[0] += setup.direction * setup.delta;
+    let lines = p.grasp.lines;
+    let slice = |th: Real| {
+        let t = cage_slice(&lines, &q, th)?;
+        (enclosure_margin(&lines, &q, th) >= 0.0).then_some(t)
+    };
+    let jobs = seeds(o);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let acc = o.acceptance;
+    let scale = p.polygon.diameter() + 2.0 * p.radius;
+    let pr = predicted.clone();
+    let out: Vec<RunRecord> = jobs
+        .par_iter()
+        .filter_map(|&(i, seed)| {
+            let mut rng = SplitMix64::new(seed);
+            // Alternate starts inside and outside the predicted range.
+            let inside = i % 2 == 0;
+            let (lo, hi) = match (&pr, inside) {
+                (Some(r), true) => (r.lo.max(range[0]), r.hi.min(range[1])),
+                _ => (range[0], range[1]),
+            };
+            let mut start = None;
+            for _ in 0..1000 {
+                let th = rng.uniform(lo, hi);
+                if !inside && pr.as_ref().is_some_and(|r| r.contains(th)) {
+                    continue;
+                }
+                if let Some(t) = slice(th) {
+                    let c = crate::sample::in_triangle(&t, &mut rng);
+                    start = Some(Pose2 {
+                        theta: th,
+                        translation: c.coords,
+                    });
+                    break;
+                }
+            }
+            let start = start?;
+            let r = push(&setup, &o.settings, mu, &start, &acc);
+            tick(o, &done, jobs.len());
+            Some(RunRecord {
+                run: i,
+                seed,
+                grasp: None,
+                start: [start.translation.x, start.translation.y, start.theta],
+                robot0: Some([q[0].x, q[0].y]),
+                position_error: r.position_error,
+                rotation_error: r.rotation_error,
+                region_margin: r.min_cage_margin,
+                obstacle_distance: None,
+                success: r.outcome == PushOutcome::Immobilized,
+                stayed: r.min_cage_margin >= -acc.region,
+                push: Some(r.outcome),
+                three_contact_theta: r.three_contact_theta,
+                final_theta: Some(r.final_pose.theta),
+                sim_seconds: r.sim_seconds,
+            })
+        })
+        .collect();
+    let inside =
+        |t: Option<Real>| t.is_some_and(|t| predicted.as_ref().is_some_and(|r| r.contains(t)));
+    let jam: Vec<&RunRecord> = out
+        .iter()
+        .filter(|r| r.push == Some(PushOutcome::Jammed))
+        .collect();
+    let frac = |n: usize| {
+        if jam.is_empty() {
+            0.0
+        } else {
+            n as Real / jam.len() as Real
+        }
+    };
+    let si = out.iter().filter(|r| inside(Some(r.start[2]))).count();
+    let sij = jam.iter().filter(|r| inside(Some(r.start[2]))).count();
+    let table = JamTable {
+        friction: mu,
+        predicted: predicted.clone(),
+        started_inside: si,
+        started_inside_jammed: sij,
+        started_outside: out.len() - si,
+        started_outside_jammed: jam.len() - sij,
+        jammed: jam.len(),
+        jammed_started_inside: frac(sij),
+        jammed_three_contact_inside: frac(
+            jam.iter().filter(|r| inside(r.three_contact_theta)).count(),
+        ),
+        jammed_final_inside: frac(jam.iter().filter(|r| inside(r.final_theta)).count()),
+        unfinished: out
+            .iter()
+            .filter(|r| r.push == Some(PushOutcome::Unfinished))
+            .count(),
+    };
+    let mut rep = summarise(
+        Scenario::PushGrasps,
+        engine2(&o.settings, scale, 0.0),
+        o,
+        out,
+    );
+    // A jam is the expected outcome of friction, not a simulation failure:
+    // keep only runs that left the cage or did not finish as failures.
+    rep.failures
+        .retain(|r| !r.stayed || r.push == Some(PushOutcome::Unfinished));
+    rep.jam_table = Some(table);
+    rep
+}
