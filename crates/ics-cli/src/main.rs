@@ -37,6 +37,8 @@ enum Command {
     /// Three disc robots: grasp, cage and manipulate a polygon (thesis ch. 5)
     #[command(subcommand)]
     Robots(cmd::robots::RobotsCommand),
+    /// Check a planner's result in a physics engine (rapier): grasps, in-hand plans, robot plans, jamming
+    Simulate(cmd::simulate::SimulateArgs),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -52,6 +54,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Grasp(a) => cmd::grasp::run(a),
         Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Robots(c) => cmd::robots::run(c),
+        Command::Simulate(a) => cmd::simulate::run_cmd(a),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
     }

@@ -49,14 +49,19 @@ impl PinSetting {
             )
         })
     }
-    /// `min_i C_i(x, y, θ, δ)` (eq. 4.3) for a world configuration: ≥ 0
-    /// inside V(δ), the free region of the three face planes.
+    /// `min_i C_i(x, y, θ, δ) / √(1 + d_i²)` (eq. 4.3) for a world
+    /// configuration: the smallest distance of a pin tip centre from its
+    /// grown face plane (`C_i` measures it horizontally, `d_i l_i` times
+    /// larger), ≥ 0 inside V(δ), the free region of the three face planes.
     pub fn clearance(&self, c: &PlanarConfig, p: &GripperParams, delta: Real) -> Real {
         let d = delta - self.lift as Real * p.height_step;
         self.ics
             .lines
             .iter()
-            .map(|l| l.eval(c.x - self.shift.x, c.y - self.shift.y, c.theta, d))
+            .map(|l| {
+                l.eval(c.x - self.shift.x, c.y - self.shift.y, c.theta, d)
+                    / (1.0 + l.d * l.d).sqrt()
+            })
             .fold(Real::INFINITY, Real::min)
     }
 }
@@ -252,8 +257,18 @@ impl<'a> GripperWorld<'a> {
         self.steps += 1;
     }
 
-    /// Drive the jaws of `setting` from `from` to `to` at the quasi-static
-    /// speed; `observe(world, δ)` is called after every step.
+    /// The part's speed: that of its fastest point, bounded by
+    /// `|v| + |ω| L`.
+    pub fn part_speed(&self) -> Real {
+        let b = &self.world.bodies[self.body];
+        b.linvel().length() + b.angvel().length() * self.scale
+    }
+
+    /// Drive the jaws of `setting` from `from` to `to` quasi-statically:
+    /// the jaws move at `speed · L` per second, slowed down in proportion
+    /// whenever the part moves faster than that (a narrow ICS region turns
+    /// a small change of δ into a large motion of the part);
+    /// `observe(world, δ)` is called after every step.
     pub fn drive(
         &mut self,
         setting: &PinSetting,
@@ -261,10 +276,15 @@ impl<'a> GripperWorld<'a> {
         to: Real,
         observe: &mut dyn FnMut(&Self, Real),
     ) {
-        let v = self.settings.speed * self.scale * self.settings.dt;
-        let n = ((to - from).abs() / v).ceil().max(1.0) as usize;
-        for k in 1..=n {
-            let d = from + (to - from) * k as Real / n as Real;
+        let limit = self.settings.speed * self.scale;
+        let v = limit * self.settings.dt;
+        let total = (to - from).abs();
+        let dir = (to - from).signum();
+        let mut done = 0.0;
+        while done < total {
+            let slow = (limit / self.part_speed().max(1e-300)).clamp(0.01, 1.0);
+            done = (done + v * slow).min(total);
+            let d = from + dir * done;
             let tips = setting.tips(self.params, d);
             self.step_pins(&tips);
             observe(self, d);

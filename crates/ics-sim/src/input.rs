@@ -237,7 +237,7 @@ pub fn grasps(
                 ics.delta_star
             ));
         }
-        let planned = Pose3::new(found.rotation, found.translation);
+        let planned = found.pose;
         out.push((
             i,
             PinSetting {

@@ -194,6 +194,9 @@ pub struct SimReport {
     pub jam_table: Option<JamTable>,
     /// In-hand plans: the nominal execution, step by step (traces omitted).
     pub in_hand_steps: Option<Vec<InHandStep>>,
+    /// Gripper closings: grasps left out because their V(δ*) is a single
+    /// point (δ* = δ₀), which cannot be sampled.
+    pub degenerate_grasps: usize,
     /// Failed runs (kept with their seed and start to reproduce them).
     pub failures: Vec<RunRecord>,
     /// Every run.

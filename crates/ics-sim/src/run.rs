@@ -41,8 +41,6 @@ pub struct SimOptions {
     /// A predicted jamming range (from the friction library); `None` uses
     /// the brute-force LP scan.
     pub jam_range: Option<JamRange>,
-    /// Called after each finished run with (done, total).
-    pub progress: Option<fn(usize, usize)>,
 }
 
 impl Default for SimOptions {
@@ -57,7 +55,6 @@ impl Default for SimOptions {
             traces: 4,
             obstacles: None,
             jam_range: None,
-            progress: None,
         }
     }
 }
@@ -74,42 +71,93 @@ fn seeds(o: &SimOptions) -> Vec<(usize, u64)> {
     }
 }
 
-/// Simulate the planner result `v` (its JSON).
-pub fn simulate(v: &Value, o: &SimOptions) -> Result<SimReport, InputError> {
+/// A planner's result, read and recomputed.
+#[derive(Clone, Debug)]
+pub enum Loaded {
+    /// `ics grasp --with-ics`: `(index in the file, setting)` per grasp.
+    Grasps {
+        /// The part.
+        part: ConvexPolyhedron,
+        /// The gripper.
+        params: GripperParams,
+        /// The grasps with an ICS region.
+        settings: Vec<(usize, PinSetting)>,
+    },
+    /// `ics manipulate`: one setting per plan entry.
+    InHand {
+        /// The part.
+        part: ConvexPolyhedron,
+        /// The gripper.
+        params: GripperParams,
+        /// The plan.
+        plan: Vec<PinSetting>,
+    },
+    /// `ics robots plan`.
+    Robots(Box<RobotPlanInput>),
+}
+
+/// Read the planner result `v` (its JSON); `obstacles` is used for a
+/// robots plan whose JSON does not list its obstacles.
+pub fn load(
+    v: &Value,
+    obstacles: Option<Vec<ConvexPolygon>>,
+) -> Result<(Kind, Loaded), InputError> {
     let kind = input::detect(v)?;
-    let t = Instant::now();
-    let mut r =
+    let loaded =
         match kind {
             Kind::Grasp => {
                 let (part, params, settings) = input::grasps(v)?;
-                gripper_closing(&part, &params, &settings, o)
+                Loaded::Grasps {
+                    part,
+                    params,
+                    settings,
+                }
             }
             Kind::Manipulate => {
                 let (part, params, plan) = input::in_hand_plan(v)?;
-                in_hand(&part, &params, &plan, o)
+                Loaded::InHand { part, params, plan }
             }
-            Kind::RobotsPlan => {
-                let p = input::robot_plan(v, o.obstacles.clone())?;
-                match o.friction {
-                    Some(mu) if mu > 0.0 => push_grasps(&p, mu, o),
-                    _ => robots_plan(&p, o),
-                }
-            }
+            Kind::RobotsPlan => Loaded::Robots(Box::new(input::robot_plan(v, obstacles)?)),
             Kind::RobotsNavigate => return Err(InputError(
                 "`ics robots navigate` results are not supported yet (the command is not on main)"
                     .into(),
             )),
         };
-    r.input = kind.name().into();
-    r.seconds = t.elapsed().as_secs_f64();
-    Ok(r)
+    Ok((kind, loaded))
 }
 
-fn tick(o: &SimOptions, done: &std::sync::atomic::AtomicUsize, total: usize) {
+/// Simulate a loaded result; `pf` is told of each finished run.
+pub fn run(kind: Kind, l: &Loaded, o: &SimOptions, pf: ProgressFn) -> SimReport {
+    let t = Instant::now();
+    let mut r = match l {
+        Loaded::Grasps {
+            part,
+            params,
+            settings,
+        } => gripper_closing(part, params, settings, o, pf),
+        Loaded::InHand { part, params, plan } => in_hand(part, params, plan, o, pf),
+        Loaded::Robots(p) => match o.friction {
+            Some(mu) if mu > 0.0 => push_grasps(p, mu, o, pf),
+            _ => robots_plan(p, o, pf),
+        },
+    };
+    r.input = kind.name().into();
+    r.seconds = t.elapsed().as_secs_f64();
+    r
+}
+
+/// Simulate the planner result `v` (its JSON): [`load`] then [`run`].
+pub fn simulate(v: &Value, o: &SimOptions) -> Result<SimReport, InputError> {
+    let (kind, l) = load(v, o.obstacles.clone())?;
+    Ok(run(kind, &l, o, &|_, _| {}))
+}
+
+/// Called after each finished run with (runs done, runs in total).
+pub type ProgressFn<'a> = &'a (dyn Fn(usize, usize) + Sync);
+
+fn tick(p: ProgressFn, done: &std::sync::atomic::AtomicUsize, total: usize) {
     let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-    if let Some(f) = o.progress {
-        f(n, total);
-    }
+    p(n, total);
 }
 
 fn summarise(
@@ -146,6 +194,7 @@ fn summarise(
         rotation_error: Quantiles::of(&re),
         jam_table: None,
         in_hand_steps: None,
+        degenerate_grasps: 0,
         failures: records
             .iter()
             .filter(|r| !r.success || !r.stayed || r.obstacle_distance.is_some_and(|d| d <= 0.0))
@@ -189,7 +238,16 @@ fn gripper_closing(
     params: &GripperParams,
     settings: &[(usize, PinSetting)],
     o: &SimOptions,
+    pf: ProgressFn,
 ) -> SimReport {
+    // A grasp whose δ* equals δ₀ has a single point for V(δ*): nothing to
+    // sample.
+    let all = settings.len();
+    let settings: Vec<&(usize, PinSetting)> = settings
+        .iter()
+        .filter(|(_, s)| s.ics.delta_star - s.ics.delta0 > 1e-9 * part.diameter())
+        .collect();
+    let degenerate = all - settings.len();
     let jobs = seeds(o);
     let done = std::sync::atomic::AtomicUsize::new(0);
     let mu = o.friction.unwrap_or(0.0);
@@ -199,11 +257,11 @@ fn gripper_closing(
         .filter_map(|&(i, seed)| {
             let mut rng = SplitMix64::new(seed);
             let k = rng.int(0, settings.len() as i64 - 1) as usize;
-            let (gi, s) = &settings[k];
+            let (gi, s) = settings[k];
             let start = sample_start(s, &mut rng)?;
             let every = if i < o.traces { 4 } else { 0 };
             let c = close_on(part, params, &o.settings, mu, s, start, every);
-            tick(o, &done, jobs.len());
+            tick(pf, &done, jobs.len());
             let rec = RunRecord {
                 run: i,
                 seed,
@@ -244,6 +302,7 @@ fn gripper_closing(
         records,
     );
     rep.traces = traces;
+    rep.degenerate_grasps = degenerate;
     rep
 }
 
@@ -252,6 +311,7 @@ fn in_hand(
     params: &GripperParams,
     plan: &[PinSetting],
     o: &SimOptions,
+    pf: ProgressFn,
 ) -> SimReport {
     let jobs = seeds(o);
     let done = std::sync::atomic::AtomicUsize::new(0);
@@ -271,7 +331,7 @@ fn in_hand(
             };
             let every = if i < o.traces { 4 } else { 0 };
             let steps = run_in_hand(part, params, &o.settings, mu, plan, start, every);
-            tick(o, &done, jobs.len());
+            tick(pf, &done, jobs.len());
             let pe = steps
                 .iter()
                 .map(|s| s.closing.position_error)
@@ -346,7 +406,7 @@ fn in_hand(
     rep
 }
 
-fn robots_plan(p: &RobotPlanInput, o: &SimOptions) -> SimReport {
+fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport {
     let jobs = seeds(o);
     let done = std::sync::atomic::AtomicUsize::new(0);
     let mu = o.friction.unwrap_or(0.0);
@@ -363,7 +423,7 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions) -> SimReport {
             };
             let every = if i < o.traces { 40 } else { 0 };
             let r = execute(p, &o.settings, mu, &pert, every);
-            tick(o, &done, jobs.len());
+            tick(pf, &done, jobs.len());
             let pe = r
                 .waypoints
                 .iter()
@@ -431,7 +491,7 @@ pub fn push_setup(p: &RobotPlanInput) -> PushSetup {
     }
 }
 
-fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions) -> SimReport {
+fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions, pf: ProgressFn) -> SimReport {
     let setup = push_setup(p);
     let role = &p.caps.roles[0];
     let th0 = p.grasp.pose.theta;
@@ -491,7 +551,7 @@ fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions) -> SimReport {
             }
             let start = start?;
             let r = push(&setup, &o.settings, mu, &start, &acc);
-            tick(o, &done, jobs.len());
+            tick(pf, &done, jobs.len());
             Some(RunRecord {
                 run: i,
                 seed,

@@ -62,7 +62,7 @@ impl Default for EngineSettings {
             damping: 20.0,
             settle: 1.0,
             squeeze: 3e-5,
-            gravity: 5.0,
+            gravity: 50.0,
         }
     }
 }

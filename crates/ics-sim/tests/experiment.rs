@@ -42,7 +42,7 @@ fn experiment() {
             ics: ics.clone(),
             shift: nalgebra::Vector2::zeros(),
             lift: 0,
-            planned: ics_core::math::Pose3::new(g.rotation, g.translation),
+            planned: g.pose,
         };
         let (lo, hi) = ics.theta_range;
         let mut sm = SliceSampler::new(lo, hi, |th| ics_slice(&ics, ics.delta_star, th));
@@ -147,5 +147,55 @@ fn friction_experiment() {
             p.min_cage_margin,
             p.sim_seconds
         );
+    }
+}
+
+#[test]
+#[ignore]
+fn replay_file() {
+    let path = std::env::var("FILE").unwrap();
+    let seed: u64 = std::env::var("SEED").unwrap().parse().unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let (_, l) = ics_sim::run::load(&v, None).unwrap();
+    if let ics_sim::run::Loaded::Grasps {
+        part,
+        params,
+        settings,
+    } = l
+    {
+        let mut rng = SplitMix64::new(seed);
+        let k = rng.int(0, settings.len() as i64 - 1) as usize;
+        let (gi, s) = &settings[k];
+        let start = ics_sim::run::sample_start(s, &mut rng).unwrap();
+        let mut st = EngineSettings::default();
+        let env = |k: &str, d: f64| {
+            std::env::var(k)
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(d)
+        };
+        st.damping = env("D", st.damping);
+        st.speed = env("V", st.speed);
+        st.gravity = env("G", st.gravity);
+        st.contact_frequency = env("F", st.contact_frequency);
+        let r = close_on(&part, &params, &st, 0.0, s, start, 1);
+        println!(
+            "RESULT pos {:.2e} rot {:.2e} minC {:.2e} tilt {:.2e} steps {}",
+            r.position_error, r.rotation_error, r.min_clearance, r.max_tilt, r.steps
+        );
+        println!(
+            "grasp {gi} d0 {} d* {} range {:?} start {:?}",
+            s.ics.delta0, s.ics.delta_star, s.ics.theta_range, start
+        );
+        for (i, t) in r.trace.iter().enumerate() {
+            let c = s.clearance(&t.config, &params, t.delta);
+            if i % 20 == 0 || c < -1e-3 {
+                println!(
+                    "{i} d {:.5} x {:.5} y {:.5} th {:.5} tilt {:.2e} z {:.2e} C {:.3e}",
+                    t.delta, t.config.x, t.config.y, t.config.theta, t.config.tilt, t.config.z, c
+                );
+            }
+        }
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! Self-contained SVG output: a small document builder in world
 //! coordinates ([`Svg`]), line plots ([`Plot`]) and orthographic views of
-//! polyhedra ([`SolidView`]), and the device pictures ([`gripper`], [`fixture`], [`robots`]). No fonts or external renderers are needed;
+//! polyhedra ([`SolidView`]), and the device pictures ([`gripper`], [`fixture`], [`robots`]) and of physics runs ([`sim`]). No fonts or external renderers are needed;
 //! the files open in any browser.
 //!
 //! ```
@@ -18,6 +18,7 @@ pub mod fixture;
 pub mod gripper;
 mod plot;
 pub mod robots;
+pub mod sim;
 mod solid;
 mod svg;
 
