@@ -89,6 +89,15 @@ pub struct FaceReader {
     frame: BottomFrame,
 }
 
+/// Whether `part` rests stably on `face` under gravity alone: the
+/// centroid projects strictly inside the face (the planner does not check
+/// this; the thesis's closing assumes the part stays on its bottom face).
+pub fn rests_on(part: &ConvexPolyhedron, face: usize) -> bool {
+    let f = BottomFrame::new(part, face);
+    let o = ics_core::math::Point2::origin();
+    f.halfplanes.iter().all(|h| h.signed_distance(&o) > 0.0)
+}
+
 impl FaceReader {
     /// The reader of `face` of `part`.
     pub fn new(part: &ConvexPolyhedron, face: usize) -> Self {

@@ -97,6 +97,11 @@ pub struct RunRecord {
     pub success: bool,
     /// Stayed in the planned region (within the acceptance's region slack).
     pub stayed: bool,
+    /// Gripper: whether the part rests stably on the bottom face under
+    /// gravity alone (the centroid projects inside it).
+    pub bottom_stable: Option<bool>,
+    /// Gripper: the largest tilt of the bottom face off the plate (radians).
+    pub max_tilt: Option<Real>,
     /// Push grasps: the outcome.
     pub push: Option<PushOutcome>,
     /// Push grasps: the polygon's orientation at its first three-contact.
@@ -194,6 +199,9 @@ pub struct SimReport {
     pub jam_table: Option<JamTable>,
     /// In-hand plans: the nominal execution, step by step (traces omitted).
     pub in_hand_steps: Option<Vec<InHandStep>>,
+    /// Gripper: runs on bottom faces the part does not rest on stably, and
+    /// how many of them failed.
+    pub unstable_bottom: [usize; 2],
     /// Gripper closings: grasps left out because their V(δ*) is a single
     /// point (δ* = δ₀), which cannot be sampled.
     pub degenerate_grasps: usize,

@@ -194,6 +194,16 @@ fn summarise(
         rotation_error: Quantiles::of(&re),
         jam_table: None,
         in_hand_steps: None,
+        unstable_bottom: [
+            records
+                .iter()
+                .filter(|r| r.bottom_stable == Some(false))
+                .count(),
+            records
+                .iter()
+                .filter(|r| r.bottom_stable == Some(false) && !(r.success && r.stayed))
+                .count(),
+        ],
         degenerate_grasps: 0,
         failures: records
             .iter()
@@ -274,6 +284,8 @@ fn gripper_closing(
                 obstacle_distance: None,
                 success: c.success(&acc),
                 stayed: c.stayed(&acc),
+                bottom_stable: Some(crate::gripper::rests_on(part, s.bottom_face)),
+                max_tilt: Some(c.max_tilt),
                 push: None,
                 three_contact_theta: None,
                 final_theta: Some(c.final_config.theta),
@@ -367,6 +379,16 @@ fn in_hand(
                 obstacle_distance: None,
                 success: ok,
                 stayed,
+                bottom_stable: Some(
+                    plan.iter()
+                        .all(|s| crate::gripper::rests_on(part, s.bottom_face)),
+                ),
+                max_tilt: Some(
+                    steps
+                        .iter()
+                        .map(|s| s.closing.max_tilt)
+                        .fold(0.0, Real::max),
+                ),
                 push: None,
                 three_contact_theta: None,
                 final_theta: steps.last().map(|s| s.closing.final_config.theta),
@@ -451,6 +473,8 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
                 obstacle_distance: od,
                 success: pe <= acc.position && re <= acc.rotation,
                 stayed: r.min_cage_margin >= -acc.region,
+                bottom_stable: None,
+                max_tilt: None,
                 push: None,
                 three_contact_theta: None,
                 final_theta: Some(r.final_pose.theta),
@@ -564,6 +588,8 @@ fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions, pf: ProgressFn) -> 
                 obstacle_distance: None,
                 success: r.outcome == PushOutcome::Immobilized,
                 stayed: r.min_cage_margin >= -acc.region,
+                bottom_stable: None,
+                max_tilt: None,
                 push: Some(r.outcome),
                 three_contact_theta: r.three_contact_theta,
                 final_theta: Some(r.final_pose.theta),

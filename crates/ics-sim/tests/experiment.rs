@@ -164,9 +164,13 @@ fn replay_file() {
         settings,
     } = l
     {
+        let settings: Vec<_> = settings
+            .iter()
+            .filter(|(_, s)| s.ics.delta_star - s.ics.delta0 > 1e-9 * part.diameter())
+            .collect();
         let mut rng = SplitMix64::new(seed);
         let k = rng.int(0, settings.len() as i64 - 1) as usize;
-        let (gi, s) = &settings[k];
+        let (gi, s) = settings[k];
         let start = ics_sim::run::sample_start(s, &mut rng).unwrap();
         let mut st = EngineSettings::default();
         let env = |k: &str, d: f64| {
@@ -196,6 +200,65 @@ fn replay_file() {
                     t.delta, t.config.x, t.config.y, t.config.theta, t.config.tilt, t.config.z, c
                 );
             }
+        }
+    }
+}
+
+#[test]
+#[ignore]
+fn print_irregular() {
+    use ics_core::math::Point3;
+    let pts = [
+        (0.0, 0.0, 0.0),
+        (3.9, 0.4, 0.0),
+        (3.3, 3.1, 0.0),
+        (0.6, 3.5, 0.0),
+        (0.9, 0.8, 2.4),
+        (2.9, 0.9, 2.1),
+        (2.3, 2.5, 2.7),
+    ]
+    .map(|(x, y, z)| Point3::new(x, y, z));
+    let h = ics_core::geometry::convex_hull3(&pts, &ics_core::Tolerances::default()).unwrap();
+    println!("OFF\n{} {} 0", h.vertices().len(), h.face_count());
+    for v in h.vertices() {
+        println!("{} {} {}", v.x, v.y, v.z);
+    }
+    for f in h.faces() {
+        println!(
+            "{} {}",
+            f.len(),
+            f.iter()
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
+}
+
+#[test]
+#[ignore]
+fn stability_census() {
+    for path in [
+        "/tmp/simt/tet.json",
+        "/tmp/simt/dec.json",
+        "/tmp/simt/irr.json",
+    ] {
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let (_, l) = ics_sim::run::load(&v, None).unwrap();
+        if let ics_sim::run::Loaded::Grasps { part, settings, .. } = l {
+            let faces: Vec<bool> = (0..part.face_count())
+                .map(|f| ics_sim::gripper::rests_on(&part, f))
+                .collect();
+            let unstable = settings
+                .iter()
+                .filter(|(_, s)| !faces[s.bottom_face])
+                .count();
+            println!(
+                "{path}: faces stable {faces:?}; grasps {} unstable-bottom {}",
+                settings.len(),
+                unstable
+            );
         }
     }
 }

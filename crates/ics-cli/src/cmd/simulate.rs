@@ -204,6 +204,18 @@ fn print_text(r: &SimReport) {
         r.engine.measured_penetration,
         r.engine.scale
     );
+    if r.unstable_bottom[0] > 0 {
+        println!(
+            "  {} runs on bottom faces the part does not rest on under gravity alone (its centroid projects outside them); {} of them failed",
+            r.unstable_bottom[0], r.unstable_bottom[1]
+        );
+    }
+    if r.degenerate_grasps > 0 {
+        println!(
+            "  {} grasps left out: their V(δ*) is a single point (δ* = δ₀)",
+            r.degenerate_grasps
+        );
+    }
     if let Some(j) = &r.jam_table {
         if let Some(p) = &j.predicted {
             println!(
