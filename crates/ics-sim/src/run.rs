@@ -269,8 +269,7 @@ fn gripper_closing(
             let k = rng.int(0, settings.len() as i64 - 1) as usize;
             let (gi, s) = settings[k];
             let start = sample_start(s, &mut rng)?;
-            let every = if i < o.traces { 4 } else { 0 };
-            let c = close_on(part, params, &o.settings, mu, s, start, every);
+            let c = close_on(part, params, &o.settings, mu, s, start, 0);
             tick(pf, &done, jobs.len());
             let rec = RunRecord {
                 run: i,
@@ -292,16 +291,34 @@ fn gripper_closing(
                 sim_seconds: c.sim_seconds,
             };
             let pen = c.penetration.pins.max(c.penetration.plate);
-            let tr = (every > 0).then(|| Trace::Gripper {
-                run: i,
-                grasp: *gi,
-                points: c.trace,
-            });
-            Some((rec, tr, pen))
+            Some((rec, None, pen))
         })
         .collect();
+    // Pictures: a few more closings on the grasp of the first run (not
+    // counted in the statistics).
+    let pictures: Vec<Trace> = match out.first() {
+        Some((r0, _, _)) if o.traces > 0 => {
+            let g = r0.grasp.unwrap_or(0);
+            let s = settings.iter().find(|(i, _)| *i == g).map(|x| &x.1);
+            (0..o.traces)
+                .into_par_iter()
+                .filter_map(|k| {
+                    let s = s?;
+                    let mut rng = SplitMix64::new(run_seed(o.seed ^ 0x5049_4354, k));
+                    let start = sample_start(s, &mut rng)?;
+                    let c = close_on(part, params, &o.settings, mu, s, start, 4);
+                    Some(Trace::Gripper {
+                        run: k,
+                        grasp: g,
+                        points: c.trace,
+                    })
+                })
+                .collect()
+        }
+        _ => Vec::new(),
+    };
     let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
-    let mut traces = Vec::new();
+    let mut traces = pictures;
     let mut records = Vec::new();
     for (r, t, _) in out {
         records.push(r);
