@@ -469,3 +469,54 @@ impl RobotPlanInput {
         }
     }
 }
+
+/// The settings of grasps computed in-process (tests, demo, bench): each
+/// grasp with its ICS, `(index, setting)`.
+pub fn grasp_settings(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    grasps: &[ics_gripper::Grasp],
+) -> Vec<(usize, PinSetting)> {
+    grasps
+        .iter()
+        .enumerate()
+        .filter_map(|(i, g)| {
+            let ics = GraspIcs::new(part, g, params)?;
+            Some((
+                i,
+                PinSetting {
+                    bottom_face: g.bottom_face,
+                    pins: g.pins,
+                    ics,
+                    shift: Vector2::zeros(),
+                    lift: 0,
+                    planned: g.pose,
+                },
+            ))
+        })
+        .collect()
+}
+
+/// The settings of a capture-graph path computed in-process.
+pub fn graph_plan(
+    part: &ConvexPolyhedron,
+    g: &ics_gripper::CaptureGraph,
+    path: &[usize],
+) -> Vec<PinSetting> {
+    path.iter()
+        .map(|&n| {
+            let nd = g.nodes[n];
+            let gr = &g.grasps[nd.grasp as usize];
+            let shift = Vector2::new(nd.cell[0] as Real, nd.cell[1] as Real) * g.params.pitch;
+            let c = g.config(n);
+            PinSetting {
+                bottom_face: gr.bottom_face,
+                pins: gr.pins,
+                ics: g.ics[nd.grasp as usize].clone(),
+                shift,
+                lift: nd.lift as i64,
+                planned: FaceReader::new(part, gr.bottom_face).pose(c.x, c.y, c.theta),
+            }
+        })
+        .collect()
+}

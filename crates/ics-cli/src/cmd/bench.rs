@@ -16,6 +16,8 @@ pub enum BenchCommand {
     Fixture(super::bench_fixture::FixtureBench),
     /// §3.4.3: the eigen pose solver against homotopy continuation (and PHCpack with --phc)
     Pose(super::bench_fixture::PoseBench),
+    /// Issue 11: physics checks at full sample counts (gripper closings, robot plans, jam table)
+    Simulate(super::bench_simulate::SimulateBench),
 }
 
 /// Arguments of `ics bench manipulate`.
@@ -55,6 +57,7 @@ pub fn run(c: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Manipulate(a) => manipulate(a),
         BenchCommand::Fixture(a) => super::bench_fixture::fixture(a),
         BenchCommand::Pose(a) => super::bench_fixture::pose(a),
+        BenchCommand::Simulate(a) => super::bench_simulate::simulate(a),
     }
 }
 

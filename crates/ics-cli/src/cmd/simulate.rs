@@ -22,7 +22,7 @@ pub struct SimulateArgs {
     pub samples: usize,
     /// Coulomb friction μ = tan α_f between the pins/robots and the part; on a robots plan it runs
     /// the push grasps of ch. 7 and tabulates the jams
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub friction: Option<Real>,
     /// Master seed (run i uses its own seed derived from it, printed with each run)
     #[arg(long, default_value_t = 1)]
