@@ -97,7 +97,7 @@ impl Watch<'_> {
         let cl = self.setting.clearance(&c, self.params, delta) / w.scale();
         self.min_clearance = self.min_clearance.min(cl);
         self.max_tilt = self.max_tilt.max(c.tilt);
-        if self.every > 0 && self.count.is_multiple_of(self.every) {
+        if self.every > 0 && self.count % self.every == 0 {
             self.trace.push(TracePoint { delta, config: c });
         }
         self.count += 1;

@@ -97,9 +97,9 @@ pub fn equilibrium_possible(s: &PushSetup, mu: Real, theta: Real) -> bool {
     let r = g.robot_radius;
     let a = mu.atan();
     let mut lp = LinearProgram::new(6);
-    let mut fx = vec![0.0; 6];
-    let mut fy = vec![0.0; 6];
-    let mut mz = vec![0.0; 6];
+    let mut fx = [0.0; 6];
+    let mut fy = [0.0; 6];
+    let mut mz = [0.0; 6];
     for i in 0..3 {
         let n = rotate(&g.lines[i].normal, theta);
         let c = q[i] + n * r; // the contact point on the polygon

@@ -274,7 +274,7 @@ impl<'a> GripperWorld<'a> {
     }
 
     /// Drive the jaws of `setting` from `from` to `to` quasi-statically:
-    /// the jaws move at `speed · L` per second, slowed down in proportion
+    /// the jaws move at `jaw_speed · L` per second, slowed down in proportion
     /// whenever the part moves faster than that (a narrow ICS region turns
     /// a small change of δ into a large motion of the part);
     /// `observe(world, δ)` is called after every step.
@@ -285,7 +285,7 @@ impl<'a> GripperWorld<'a> {
         to: Real,
         observe: &mut dyn FnMut(&Self, Real),
     ) {
-        let limit = self.settings.speed * self.scale;
+        let limit = self.settings.jaw_speed * self.scale;
         let v = limit * self.settings.dt;
         let total = (to - from).abs();
         let dir = (to - from).signum();

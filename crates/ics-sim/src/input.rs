@@ -190,13 +190,14 @@ fn pose3(v: &Value, ctx: &str) -> Result<Pose3, InputError> {
     Ok(Pose3::new(m, Vector3::new(x, y, z)))
 }
 
+/// A gripper result read back: the part, the gripper and the settings.
+pub type GripperInput<T> = (ConvexPolyhedron, GripperParams, T);
+
 /// The grasps of an `ics grasp --with-ics` result, each with its ICS,
 /// recomputed from the part and the gripper and matched by bottom face,
 /// pin faces and pins. Returns `(index in the file, setting)`; grasps
 /// whose δ* is null are skipped.
-pub fn grasps(
-    v: &Value,
-) -> Result<(ConvexPolyhedron, GripperParams, Vec<(usize, PinSetting)>), InputError> {
+pub fn grasps(v: &Value) -> Result<GripperInput<Vec<(usize, PinSetting)>>, InputError> {
     let part = polyhedron(v)?;
     let params = gripper(v)?;
     let list = array(get(v, "grasps", "result")?, "grasps")?;
@@ -258,9 +259,7 @@ pub fn grasps(
 
 /// The plan of an `ics manipulate` result: one setting per entry, the
 /// first being the start node.
-pub fn in_hand_plan(
-    v: &Value,
-) -> Result<(ConvexPolyhedron, GripperParams, Vec<PinSetting>), InputError> {
+pub fn in_hand_plan(v: &Value) -> Result<GripperInput<Vec<PinSetting>>, InputError> {
     let part = polyhedron(v)?;
     let params = gripper(v)?;
     let plan = get(v, "plan", "result")?;

@@ -220,7 +220,7 @@ pub fn execute(
                 min_obst = min_obst.min(convex_distance(&placed, o.vertices()) / scale);
             }
         }
-        if trace_every > 0 && count.is_multiple_of(trace_every) {
+        if trace_every > 0 && count % trace_every == 0 {
             trace.push((pose, w.q));
         }
         count += 1;

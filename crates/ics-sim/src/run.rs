@@ -497,7 +497,7 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
                 final_theta: Some(r.final_pose.theta),
                 sim_seconds: r.sim_seconds,
             };
-            let tr = (every > 0).then(|| Trace::Robots {
+            let tr = (every > 0).then_some(Trace::Robots {
                 run: i,
                 points: r.trace,
             });

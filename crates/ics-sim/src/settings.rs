@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 /// settings fit parts of any scale: rapier's `length_unit` is set to `L`.
 ///
 /// Quasi-static driving: the driven elements (pins, plates, robots) move at
-/// `speed · L` per second, slowly enough that the part's kinetic energy is
+/// `jaw_speed · L` (gripper) or `speed · L` (robots) per second, slowly enough that the part's kinetic energy is
 /// negligible — with the viscous `damping` a part left alone stops within
 /// `speed / damping · L` (2 mm for a 20 cm part with the defaults), far
 /// below the size of any ICS region — and every closing ends with a
@@ -30,8 +30,11 @@ pub struct EngineSettings {
     /// rapier's `normalized_prediction_distance` (× L): contacts are created
     /// this far apart (speculative contacts).
     pub prediction_distance: Real,
-    /// Speed of the driven elements (L per second).
+    /// Speed of the robots (L per second).
     pub speed: Real,
+    /// Speed of the gripper's jaws (L per second; slower than the robots:
+    /// at 0.1 L/s the first pin contact can tip a part by a few mrad).
+    pub jaw_speed: Real,
     /// Linear and angular damping of the part (1/s): the stand-in for the
     /// beads under the gripper's part and the passive wheels under the
     /// robots' triangle (§4.6.1, §5.5).
@@ -59,6 +62,7 @@ impl Default for EngineSettings {
             allowed_linear_error: 1e-4,
             prediction_distance: 2e-3,
             speed: 0.1,
+            jaw_speed: 0.025,
             damping: 20.0,
             settle: 1.0,
             squeeze: 3e-5,

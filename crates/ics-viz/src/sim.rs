@@ -120,7 +120,7 @@ pub fn robots_paths(
     let place = |p: &Pose2| -> Vec<Point2> { poly.vertices().iter().map(|v| p.apply(v)).collect() };
     let mut planned: Vec<Pose2> = vec![input.grasp.pose];
     planned.extend(input.steps.iter().filter_map(|s| s.pose_after));
-    let mut pts: Vec<Point2> = planned.iter().flat_map(|p| place(p)).collect();
+    let mut pts: Vec<Point2> = planned.iter().flat_map(&place).collect();
     for o in &input.obstacles {
         pts.extend(o.vertices().iter().copied());
     }
