@@ -40,13 +40,24 @@ pub fn round12(x: Real) -> Real {
     if x == 0.0 || !x.is_finite() {
         return if x == 0.0 { 0.0 } else { x };
     }
-    let e = x.abs().log10().floor() as i32;
+    let a = x.abs();
+    // The decimal exponent e with 10^e ≤ |x| < 10^(e+1), from a table in
+    // the common range (no logarithm), else from log10.
+    let e = if (1e-10..1e12).contains(&a) {
+        let mut e = -10i32;
+        while e < 11 && a >= POW10[(e + 1 + 22) as usize] {
+            e += 1;
+        }
+        e
+    } else {
+        a.log10().floor() as i32
+    };
     let digits = 11 - e;
     let r = if (0..=22).contains(&digits) {
-        let p = 10f64.powi(digits);
+        let p = POW10[(digits + 22) as usize];
         (x * p).round() / p
     } else if (-22..0).contains(&digits) {
-        let p = 10f64.powi(-digits);
+        let p = POW10[(22 - digits) as usize];
         (x / p).round() * p
     } else {
         // Tiny or huge: let the formatter do the decimal rounding.
@@ -58,6 +69,14 @@ pub fn round12(x: Real) -> Real {
         r
     }
 }
+
+/// `POW10[k] = 10^(k − 22)` for k in 0..=44 (exact for non-negative
+/// exponents up to 22).
+const POW10: [f64; 45] = [
+    1e-22, 1e-21, 1e-20, 1e-19, 1e-18, 1e-17, 1e-16, 1e-15, 1e-14, 1e-13, 1e-12, 1e-11, 1e-10,
+    1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
+    1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
 
 /// A result document: `{"schema_version", "command", ...the result's keys}`.
 ///
@@ -123,6 +142,76 @@ pub fn to_value<T: Serialize + ?Sized>(value: &T) -> io::Result<serde_json::Valu
     serde_json::from_str(&to_line(value)?).map_err(io::Error::from)
 }
 
+/// A result document written while its main array is still being
+/// computed, byte for byte as [`to_writer_pretty`] writes the whole
+/// [`Document`]: the head's keys, then `key: [...]` item by item, then the
+/// tail's keys. Memory stays bounded by one item.
+///
+/// ```
+/// #[derive(serde::Serialize)]
+/// struct Head { part: &'static str }
+/// #[derive(serde::Serialize)]
+/// struct Tail { count: usize }
+/// #[derive(serde::Serialize)]
+/// struct Whole { part: &'static str, items: Vec<[f64; 2]>, count: usize }
+/// let mut buf = Vec::new();
+/// let mut s = ics_core::output::JsonArrayStream::begin(&mut buf, "demo", &Head { part: "p" }, "items").unwrap();
+/// s.item(&[1.0, 0.5]).unwrap();
+/// s.item(&[2.0, 1.0 / 3.0]).unwrap();
+/// s.end(&Tail { count: 2 }).unwrap();
+/// let whole = Whole { part: "p", items: vec![[1.0, 0.5], [2.0, 1.0 / 3.0]], count: 2 };
+/// let expected = ics_core::output::to_string_pretty(&ics_core::output::Document::new("demo", &whole)).unwrap();
+/// assert_eq!(String::from_utf8(buf).unwrap(), expected + "\n");
+/// ```
+pub struct JsonArrayStream<W: Write> {
+    w: W,
+    any: bool,
+}
+
+impl<W: Write> JsonArrayStream<W> {
+    /// Write the document's head (`schema_version`, `command`, then the
+    /// keys of `head`) and open the array `key`.
+    pub fn begin<H: Serialize>(mut w: W, command: &str, head: &H, key: &str) -> io::Result<Self> {
+        let h = to_string_pretty(&Document::new(command, head))?;
+        let body = h.strip_suffix("\n}").unwrap_or(&h);
+        w.write_all(body.as_bytes())?;
+        w.write_all(b",\n  ")?;
+        serde_json::to_writer(&mut w, key).map_err(io::Error::from)?;
+        w.write_all(b": [")?;
+        Ok(JsonArrayStream { w, any: false })
+    }
+    /// Append one array item.
+    pub fn item<T: Serialize + ?Sized>(&mut self, item: &T) -> io::Result<()> {
+        let s = to_string_pretty(item)?;
+        self.w.write_all(if self.any { b",\n" } else { b"\n" })?;
+        self.any = true;
+        for (i, line) in s.split('\n').enumerate() {
+            if i > 0 {
+                self.w.write_all(b"\n")?;
+            }
+            self.w.write_all(b"    ")?;
+            self.w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+    /// Close the array, write the keys of `tail` and end the document
+    /// (with a final newline).
+    pub fn end<T: Serialize>(mut self, tail: &T) -> io::Result<W> {
+        self.w.write_all(if self.any { b"\n  ]" } else { b"]" })?;
+        let t = to_string_pretty(tail)?;
+        let inner = t.strip_prefix('{').unwrap_or(&t);
+        let inner = inner.strip_suffix('}').unwrap_or(inner);
+        let inner = inner.trim_end_matches('\n');
+        if !inner.is_empty() {
+            self.w.write_all(b",")?;
+            self.w.write_all(inner.as_bytes())?;
+        }
+        self.w.write_all(b"\n}\n")?;
+        self.w.flush()?;
+        Ok(self.w)
+    }
+}
+
 /// Compact JSON with rounded floats.
 struct CompactRounding;
 
@@ -156,8 +245,13 @@ struct PrettyRounding {
 
 impl PrettyRounding {
     fn indent<W: ?Sized + Write>(&self, w: &mut W) -> io::Result<()> {
-        for _ in 0..self.stack.len() {
-            w.write_all(b"  ")?;
+        const SPACES: &[u8; 64] =
+            b"                                                                ";
+        let mut n = 2 * self.stack.len();
+        while n > 0 {
+            let k = n.min(SPACES.len());
+            w.write_all(&SPACES[..k])?;
+            n -= k;
         }
         Ok(())
     }
