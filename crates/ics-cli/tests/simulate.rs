@@ -235,6 +235,8 @@ fn friction_jam_table() {
 fn bad_inputs_exit_2_with_a_message() {
     let notjson = tmp("not.json");
     std::fs::write(&notjson, "{ nope").unwrap();
+    let unknown = tmp("unknown.json");
+    std::fs::write(&unknown, r#"{"foo": 1}"#).unwrap();
     let other = tmp("part.json");
     write_output(&["part", "show", "tetrahedron", "--json"], &other);
     let noics = tmp("noics.json");
@@ -249,7 +251,7 @@ fn bad_inputs_exit_2_with_a_message() {
     let cases: Vec<(Vec<String>, &str)> = vec![
         (vec!["/nonexistent/x.json".into()], "cannot read"),
         (vec![notjson.display().to_string()], "not JSON"),
-        (vec![other.display().to_string()], "not the JSON"),
+        (vec![other.display().to_string()], "cannot be simulated"),
         (vec![noics.display().to_string()], "--with-ics"),
         (vec![tampered.display().to_string()], "grasps[0]"),
         (
@@ -270,8 +272,9 @@ fn bad_inputs_exit_2_with_a_message() {
                 "--svg".into(),
                 other.display().to_string(),
             ],
-            "--svg",
+            "not a folder",
         ),
+        (vec![unknown.display().to_string()], "not the JSON"),
     ];
     for (args, msg) in cases {
         let mut a = vec!["simulate"];

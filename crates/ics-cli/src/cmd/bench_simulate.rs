@@ -55,7 +55,7 @@ fn row(name: &str, r: &SimReport) -> Vec<String> {
     ]
 }
 
-fn print_table(head: &[&str], rows: &[Vec<String>]) {
+fn print_table(head: &[&str], rows: &[Vec<String>]) -> anyhow::Result<()> {
     let w: Vec<usize> = (0..head.len())
         .map(|k| {
             rows.iter()
@@ -73,10 +73,11 @@ fn print_table(head: &[&str], rows: &[Vec<String>]) {
             .collect::<Vec<_>>()
             .join("  ")
     };
-    println!("{}", line(head.iter().map(|s| s.to_string()).collect()));
+    crate::outln!("{}", line(head.iter().map(|s| s.to_string()).collect()))?;
     for r in rows {
-        println!("{}", line(r.clone()));
+        crate::outln!("{}", line(r.clone()))?;
     }
+    Ok(())
 }
 
 pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
@@ -181,8 +182,8 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
             .iter()
             .map(|f| ("robots plan".to_string(), f.clone())),
     );
-    println!("ics bench simulate (seed {}):", a.seed);
-    print_table(&head, &rows);
+    crate::outln!("ics bench simulate (seed {}):", a.seed)?;
+    print_table(&head, &rows)?;
     // The jam table.
     let mut jam_rows = Vec::new();
     for mu in frictions {
@@ -216,7 +217,7 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
             ]);
         }
     }
-    println!();
+    crate::outln!()?;
     print_table(
         &[
             "μ",
@@ -230,15 +231,15 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
             "s",
         ],
         &jam_rows,
-    );
+    )?;
     if !failures.is_empty() {
-        println!();
-        println!("failed runs (replay: ics simulate RESULT.json --replay SEED):");
+        crate::outln!()?;
+        crate::outln!("failed runs (replay: ics simulate RESULT.json --replay SEED):")?;
         for (name, f) in &failures {
-            println!(
+            crate::outln!(
                 "  {name}: run {} seed {} grasp {:?} start [{:.6}, {:.6}, {:.6}] pos {:.1e} rot {:.1e} region {:.1e} tilt {:?} stable bottom {:?}",
                 f.run, f.seed, f.grasp, f.start[0], f.start[1], f.start[2], f.position_error, f.rotation_error, f.region_margin, f.max_tilt, f.bottom_stable
-            );
+            )?;
         }
     }
     Ok(())

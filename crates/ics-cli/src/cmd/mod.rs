@@ -2,10 +2,10 @@
 
 pub mod bench;
 pub mod bench_fixture;
-pub mod bench_simulate;
 pub mod bench_grasp;
 pub mod bench_load;
 pub mod bench_output;
+pub mod bench_simulate;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
@@ -13,7 +13,7 @@ pub mod manipulate;
 pub mod mobility;
 pub mod part;
 pub mod robots;
-pub mod simulate;
 pub mod schema;
+pub mod simulate;
 
 pub use crate::opts::parse_reals;

@@ -4,13 +4,14 @@
 
 use crate::bad_input;
 use crate::error::InputError;
+use crate::out::OutDir;
 use crate::progress::Progress;
 use clap::Args;
 use ics_core::math::Real;
 use ics_sim::report::{SimReport, Trace};
 use ics_sim::run::{load, run, Loaded};
 use ics_sim::SimOptions;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `ics simulate`.
 #[derive(Args, Debug)]
@@ -42,51 +43,6 @@ pub struct SimulateArgs {
     /// No progress bar
     #[arg(long)]
     pub quiet: bool,
-}
-
-fn check_dir(p: &Path) -> anyhow::Result<()> {
-    if p.exists() && !p.is_dir() {
-        bad_input!("--svg {}: exists and is not a folder", p.display());
-    }
-    let parent = p.parent().filter(|q| !q.as_os_str().is_empty());
-    if let Some(q) = parent {
-        if !q.is_dir() {
-            bad_input!(
-                "--svg {}: the folder {} does not exist",
-                p.display(),
-                q.display()
-            );
-        }
-    }
-    if p.file_name().is_none() {
-        bad_input!("--svg {}: name a folder", p.display());
-    }
-    Ok(())
-}
-
-/// Write the files into a fresh folder beside `dir`, then swap it in.
-fn write_dir(dir: &Path, files: &[(String, String)]) -> anyhow::Result<()> {
-    let name = dir
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = dir.with_file_name(format!(".{name}.partial-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&tmp);
-    let res = (|| -> std::io::Result<()> {
-        std::fs::create_dir_all(&tmp)?;
-        for (f, text) in files {
-            std::fs::write(tmp.join(f), text)?;
-        }
-        if dir.exists() {
-            std::fs::remove_dir_all(dir)?;
-        }
-        std::fs::rename(&tmp, dir)
-    })();
-    if let Err(e) = res {
-        let _ = std::fs::remove_dir_all(&tmp);
-        anyhow::bail!("cannot write {}: {e}", dir.display());
-    }
-    Ok(())
 }
 
 fn pictures(l: &Loaded, r: &SimReport) -> Vec<(String, String)> {
@@ -171,8 +127,8 @@ fn pictures(l: &Loaded, r: &SimReport) -> Vec<(String, String)> {
     out
 }
 
-fn print_text(r: &SimReport) {
-    println!(
+fn print_text(r: &SimReport) -> anyhow::Result<()> {
+    crate::outln!(
         "{} ({:?}): {} runs, {} at the planned pose ({:.1}%), {} left the planned region{}, {:.2} s",
         r.input,
         r.scenario,
@@ -186,8 +142,8 @@ fn print_text(r: &SimReport) {
             String::new()
         },
         r.seconds
-    );
-    println!(
+    )?;
+    crate::outln!(
         "  position error / L: median {:.2e}, p99 {:.2e}, max {:.2e}; rotation error (rad): median {:.2e}, p99 {:.2e}, max {:.2e}",
         r.position_error.median,
         r.position_error.p99,
@@ -195,49 +151,52 @@ fn print_text(r: &SimReport) {
         r.rotation_error.median,
         r.rotation_error.p99,
         r.rotation_error.max
-    );
-    println!(
+    )?;
+    crate::outln!(
         "  engine {}: slop {:.2e}, prediction distance {:.2e}, deepest settled penetration {:.2e} (L = {:.4})",
         r.engine.engine,
         r.engine.allowed_linear_error,
         r.engine.prediction_distance,
         r.engine.measured_penetration,
         r.engine.scale
-    );
+    )?;
     if r.unstable_bottom[0] > 0 {
-        println!(
+        crate::outln!(
             "  {} runs on bottom faces the part does not rest on under gravity alone (its centroid projects outside them); {} of them failed",
             r.unstable_bottom[0], r.unstable_bottom[1]
-        );
+        )?;
     }
     if r.degenerate_grasps > 0 {
-        println!(
+        crate::outln!(
             "  {} grasps left out: their V(δ*) is a single point (δ* = δ₀)",
             r.degenerate_grasps
-        );
+        )?;
     }
     if let Some(j) = &r.jam_table {
         if let Some(p) = &j.predicted {
-            println!(
+            crate::outln!(
                 "  predicted jamming range [{:.4}, {:.4}] rad ({})",
-                p.lo, p.hi, p.source
-            );
+                p.lo,
+                p.hi,
+                p.source
+            )?;
         }
-        println!("  μ = {}: started inside the range: {} runs, {} jammed; outside: {} runs, {} jammed; unfinished {}", j.friction, j.started_inside, j.started_inside_jammed, j.started_outside, j.started_outside_jammed, j.unfinished);
-        println!(
+        crate::outln!("  μ = {}: started inside the range: {} runs, {} jammed; outside: {} runs, {} jammed; unfinished {}", j.friction, j.started_inside, j.started_inside_jammed, j.started_outside, j.started_outside_jammed, j.unfinished)?;
+        crate::outln!(
             "  of the {} jammed runs: {:.1}% started inside, {:.1}% were inside at three contacts, {:.1}% stopped inside",
             j.jammed,
             100.0 * j.jammed_started_inside,
             100.0 * j.jammed_three_contact_inside,
             100.0 * j.jammed_final_inside
-        );
+        )?;
     }
     for f in r.failures.iter().take(10) {
-        println!(
+        crate::outln!(
             "  failed run {} (seed {}, replay with --replay {}): start [{:.6}, {:.6}, {:.6}], position error {:.2e}, rotation error {:.2e}, region margin {:.2e}",
             f.run, f.seed, f.seed, f.start[0], f.start[1], f.start[2], f.position_error, f.rotation_error, f.region_margin
-        );
+        )?;
     }
+    Ok(())
 }
 
 pub fn run_cmd(a: SimulateArgs) -> anyhow::Result<()> {
@@ -252,9 +211,7 @@ pub fn run_cmd(a: SimulateArgs) -> anyhow::Result<()> {
             bad_input!("--friction must be a finite non-negative coefficient (got {mu})");
         }
     }
-    if let Some(d) = &a.svg {
-        check_dir(d)?;
-    }
+    let svg = a.svg.as_deref().map(OutDir::prepare).transpose()?;
     let shown = a.result.display().to_string();
     let text = match std::fs::read_to_string(&a.result) {
         Ok(t) => t,
@@ -281,20 +238,18 @@ pub fn run_cmd(a: SimulateArgs) -> anyhow::Result<()> {
     let bar = Progress::new(total as u64, "runs", a.quiet || a.json);
     let report = run(kind, &loaded, &o, &|n, _| bar.set(n as u64));
     bar.finish();
-    if let Some(d) = &a.svg {
-        write_dir(d, &pictures(&loaded, &report))?;
+    if let Some(d) = svg {
+        for (f, text) in pictures(&loaded, &report) {
+            d.write(&f, text)?;
+        }
+        d.commit()?;
     }
     if a.json {
-        let doc = ics_core::output::Document::new("simulate", &report);
-        let mut out = std::io::stdout().lock();
-        ics_core::output::to_writer_pretty(&mut out, &doc)?;
-        use std::io::Write;
-        writeln!(out)?;
-        return Ok(());
+        return crate::out::print_json("simulate", &report);
     }
-    print_text(&report);
+    print_text(&report)?;
     if let Some(d) = &a.svg {
-        println!("wrote pictures to {}", d.display());
+        crate::outln!("wrote pictures to {}", d.display())?;
     }
     Ok(())
 }
