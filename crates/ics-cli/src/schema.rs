@@ -10,22 +10,13 @@ use schemars::{schema_for, Schema};
 /// `robots-plan`).
 pub fn all() -> Vec<(&'static str, Schema)> {
     vec![
-        (
-            "part-show",
-            schema_for!(Document<'static, crate::cmd::part::PartShow>),
-        ),
-        (
-            "part-list",
-            schema_for!(Document<'static, crate::cmd::part::PartList>),
-        ),
+        ("part-show", schema_for!(Document<'static, crate::cmd::part::PartShow>)),
+        ("part-list", schema_for!(Document<'static, crate::cmd::part::PartList>)),
         (
             "mobility",
             schema_for!(Document<'static, ics_core::mobility::MobilityReport>),
         ),
-        (
-            "grasp",
-            schema_for!(Document<'static, ics_gripper::GraspReport>),
-        ),
+        ("grasp", schema_for!(Document<'static, ics_gripper::GraspReport>)),
     ]
 }
 

@@ -34,10 +34,7 @@ pub fn run(a: SchemaArgs) -> anyhow::Result<()> {
                 let n = e.file_name().to_string_lossy().to_string();
                 if let Some(stem) = n.strip_suffix(".json") {
                     if !all.iter().any(|(k, _)| *k == stem) {
-                        bad.push(format!(
-                            "{} is not the schema of any command",
-                            e.path().display()
-                        ));
+                        bad.push(format!("{} is not the schema of any command", e.path().display()));
                     }
                 }
             }
@@ -67,10 +64,7 @@ pub fn run(a: SchemaArgs) -> anyhow::Result<()> {
                 Some((_, s)) => crate::out::write_stdout(&crate::schema::text(s)),
                 None => crate::bad_input!(
                     "no schema for '{c}': known: {}",
-                    all.iter()
-                        .map(|(k, _)| k.replace('-', " "))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    all.iter().map(|(k, _)| k.replace('-', " ")).collect::<Vec<_>>().join(", ")
                 ),
             }
         }
