@@ -48,6 +48,8 @@ enum Command {
     Robots(cmd::robots::RobotsCommand),
     /// Jamming of push grasps under Coulomb friction, and jam-free grasping with four robots (thesis ch. 7)
     Jamming(cmd::jamming::JammingArgs),
+    /// Check a planner's result in a physics engine (rapier): grasps, in-hand plans, robot plans, jamming
+    Simulate(cmd::simulate::SimulateArgs),
     /// Time the planners against the thesis's tables
     #[command(subcommand)]
     Bench(cmd::bench::BenchCommand),
@@ -67,6 +69,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Manipulate(a) => cmd::manipulate::run(a),
         Command::Robots(c) => cmd::robots::run(c),
         Command::Jamming(a) => cmd::jamming::run(a),
+        Command::Simulate(a) => cmd::simulate::run_cmd(a),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
         Command::Schema(a) => cmd::schema::run(a),

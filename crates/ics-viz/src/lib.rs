@@ -2,7 +2,8 @@
 //!
 //! Self-contained SVG output: a small document builder in world
 //! coordinates ([`Svg`]), line plots ([`Plot`]) and orthographic views of
-//! polyhedra ([`SolidView`]), and the device pictures ([`gripper`], [`fixture`], [`robots`], [`friction`]). No fonts or external renderers are needed;
+//! polyhedra ([`SolidView`]), the device pictures ([`gripper`], [`fixture`], [`robots`], [`robots_ch6`], [`friction`]) and
+//! pictures of physics runs ([`sim`]). No fonts or external renderers are needed;
 //! the files open in any browser.
 //!
 //! ```
@@ -20,6 +21,7 @@ pub mod gripper;
 mod plot;
 pub mod robots;
 pub mod robots_ch6;
+pub mod sim;
 mod solid;
 mod svg;
 

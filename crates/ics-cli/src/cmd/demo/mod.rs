@@ -10,6 +10,7 @@ mod mobility;
 mod parts;
 mod robots;
 mod robots_ch6;
+mod simulate;
 
 use crate::report::Report;
 use clap::Args;
@@ -30,7 +31,7 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 9] = [
+    let sections: [(&str, SectionFn); 10] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
@@ -40,6 +41,7 @@ pub fn run(a: DemoArgs) -> anyhow::Result<()> {
         ("three disc robots", robots::section),
         ("friction", friction::section),
         ("capture discs and navigation", robots_ch6::section),
+        ("physics checks", simulate::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();
