@@ -8,6 +8,7 @@ mod error;
 mod json;
 mod progress;
 mod report;
+mod viewer;
 
 use clap::{Parser, Subcommand};
 use error::InputError;
@@ -42,6 +43,8 @@ enum Command {
     Bench(cmd::bench::BenchCommand),
     /// Run every capability on the built-in parts and write an HTML report
     Demo(cmd::demo::DemoArgs),
+    /// Write the interactive offline viewer (3D, animated plans, ICS slices) for --json results
+    View(cmd::view::ViewArgs),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
@@ -54,6 +57,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Robots(c) => cmd::robots::run(c),
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
+        Command::View(a) => cmd::view::run(a),
     }
 }
 

@@ -58,6 +58,11 @@ impl Report {
         }
         std::fs::write(&p, contents).with_context(|| format!("cannot write {}", p.display()))
     }
+    /// Read back a file written earlier in this run.
+    pub fn read(&self, rel: &str) -> anyhow::Result<Vec<u8>> {
+        let p = self.tmp.join(rel);
+        std::fs::read(&p).with_context(|| format!("cannot read {}", p.display()))
+    }
     /// Write pretty JSON.
     pub fn write_json(&self, rel: &str, v: &Value) -> anyhow::Result<()> {
         self.write(rel, &(crate::json::pretty(v) + "\n"))

@@ -9,6 +9,7 @@ pub mod manipulate;
 pub mod mobility;
 pub mod part;
 pub mod robots;
+pub mod view;
 
 /// Parse `--FLAG a,b,...`: exactly `N` comma-separated finite numbers
 /// (`form` names them in the error, e.g. `x,y,θ`).

@@ -8,6 +8,7 @@ mod manipulate;
 mod mobility;
 mod parts;
 mod robots;
+mod viewer;
 
 use crate::report::Report;
 use clap::Args;
@@ -28,7 +29,7 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 7] = [
+    let sections: [(&str, SectionFn); 8] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
@@ -36,6 +37,7 @@ pub fn run(a: DemoArgs) -> anyhow::Result<()> {
         ("gripper grasps", gripper::section),
         ("in-hand manipulation", manipulate::section),
         ("three disc robots", robots::section),
+        ("viewer", viewer::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();

@@ -1,0 +1,67 @@
+//! Demo section: the interactive viewer (`ics view`) of the results the
+//! other sections wrote, in the report's `viewer/` folder.
+
+use crate::report::{Report, Section};
+use crate::viewer::{self, Options};
+
+const OBSTACLES: &[u8] = include_bytes!("../../../../../data/parts/obstacles.json");
+
+/// The results shown, as written by the earlier sections, with what each is.
+const RESULTS: [(&str, &str); 7] = [
+    (
+        "fixture/tetrahedron-fixtures.json",
+        "the 50 best fixtures of the tetrahedron",
+    ),
+    (
+        "gripper/tetrahedron-grasps.json",
+        "every grasp of the tetrahedron, with the slices of its ICS",
+    ),
+    (
+        "gripper/decahedron-grasps.json",
+        "every grasp of the decahedron",
+    ),
+    (
+        "manipulation/plan.json",
+        "the in-hand manipulation plan, animated in 3D",
+    ),
+    (
+        "robots/triangle-grasp.json",
+        "the robots' grasp execution (place, push)",
+    ),
+    ("robots/plan.json", "the robot plan from start to goal"),
+    (
+        "robots/obstacles-plan.json",
+        "the robot plan among obstacles",
+    ),
+];
+
+pub fn section(r: &mut Report) -> anyhow::Result<()> {
+    let obstacles = ics_io::parse_obstacles(OBSTACLES, "data/parts/obstacles.json")?
+        .iter()
+        .map(|o| o.vertices().iter().map(|p| [p.x, p.y]).collect())
+        .collect();
+    let mut entries = Vec::new();
+    let mut items = String::new();
+    for (k, (rel, what)) in RESULTS.iter().enumerate() {
+        let opts = Options {
+            obstacles: rel.contains("obstacles").then(|| Vec::clone(&obstacles)),
+            ..Options::default()
+        };
+        entries.push(viewer::prepare(rel, &r.read(rel)?, &opts)?);
+        items.push_str(&format!(
+            "<li><a href=\"viewer/index.html?result={k}\">{what}</a> (<a href=\"{rel}\">{rel}</a>)</li>\n"
+        ));
+    }
+    for (rel, text) in viewer::files(&entries)? {
+        r.write(&format!("viewer/{rel}"), &text)?;
+    }
+    let html = format!(
+        "<p><a href=\"viewer/index.html\"><strong>Open the interactive viewer</strong></a>: turn the parts in 3D (drag to rotate, scroll to zoom, click to pick a locator, pin or plate), pick a fixture or grasp from the list to see its numbers (immobility margin, equilibrium weights, stability), scrub through the slices of a grasp's ICS region V(δ*), and play the plans step by step. It works offline from this folder (three.js is bundled). The same viewer is written for any results by <code>ics view RESULT.json... --out DIR</code>.</p>\n<ul>\n{items}</ul>\n"
+    );
+    r.add(Section {
+        id: "viewer".into(),
+        title: "Interactive viewer".into(),
+        html,
+    });
+    Ok(())
+}

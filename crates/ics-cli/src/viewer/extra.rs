@@ -1,0 +1,237 @@
+//! What the viewer needs beyond the results themselves, computed here in
+//! Rust by the library (never in the page): the slices of each grasp's
+//! maximum ICS V(δ*) (§4.4.1, Lemma 2) and the capture triangles of robot
+//! plans (Lemma 1, §5.3).
+
+use super::inputs::{GraspIn, GraspResultIn, PolyhedronIn, RobotPlanIn};
+use crate::progress::Progress;
+use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
+use ics_core::math::{wrap_angle, Matrix3, Point2, Point3, Real, Vector3};
+use ics_core::Tolerances;
+use ics_gripper::{Grasp, GraspIcs, GripperParams, Quadruple};
+use serde::Serialize;
+
+/// One slice `T(δ*, θ)` of an ICS region: the positions `(x, y)` of the
+/// object frame's origin (gripper frame) that keep all three pins clear of
+/// their faces at orientation θ.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct Slice {
+    /// Orientation θ (radians, absolute).
+    pub theta: Real,
+    /// The triangle's vertices `L₁∩L₂, L₁∩L₃, L₂∩L₃`.
+    pub triangle: [[Real; 2]; 3],
+}
+
+/// The maximum ICS V(δ*) of one grasp as a stack of slices over its
+/// orientation range at δ*.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct IcsSlices {
+    /// θ₀ of the immobilizing configuration.
+    pub theta0: Real,
+    /// δ₀.
+    pub delta0: Real,
+    /// δ*.
+    pub delta_star: Real,
+    /// `[θ', θ'']` at δ*.
+    pub theta_range: [Real; 2],
+    /// `(x₀, y₀)`: the object frame's origin in the immobilizing configuration.
+    pub reference: [Real; 2],
+    /// Slices at evenly spaced θ from θ' to θ'' (both included).
+    pub slices: Vec<Slice>,
+}
+
+/// The capture triangle of one robot of a plan (polygon frame).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct CaptureOut {
+    /// The robot that parks in it.
+    pub robot: usize,
+    /// `[apex, X', X'']` at the plan's opening, in the polygon frame.
+    pub triangle: [[Real; 2]; 3],
+}
+
+/// A polyhedron from a result's `part`, faces kept in their order (the
+/// results' face numbers refer to it).
+pub fn polyhedron(p: &PolyhedronIn) -> Result<ConvexPolyhedron, String> {
+    let v = p
+        .vertices
+        .iter()
+        .map(|c| Point3::new(c[0], c[1], c[2]))
+        .collect();
+    ConvexPolyhedron::new(v, p.faces.clone(), &Tolerances::default())
+        .map_err(|e| format!("part: {e}"))
+}
+
+/// The library's grasp from its JSON. θ₀ and the object frame's origin,
+/// which the JSON does not list, follow from the pose and the bottom face's
+/// frame exactly as the enumeration defines them (R = Rz(θ₀)·B).
+fn grasp_of(
+    part: &ConvexPolyhedron,
+    g: &GraspIn,
+    params: &GripperParams,
+    k: usize,
+) -> Result<(Grasp, Quadruple), String> {
+    let nf = part.face_count();
+    for f in std::iter::once(g.bottom_face).chain(g.pin_faces) {
+        if f >= nf {
+            return Err(format!(
+                "grasps[{k}]: face {f} does not exist (the part has {nf} faces)"
+            ));
+        }
+    }
+    let q =
+        Quadruple::new(part, g.bottom_face, g.pin_faces, params.pin_radius).ok_or_else(|| {
+            format!(
+                "grasps[{k}]: faces {} and {:?} do not form a grasp of this part",
+                g.bottom_face, g.pin_faces
+            )
+        })?;
+    let r = &g.pose.rotation;
+    let rotation = Matrix3::new(
+        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+    );
+    let translation = Vector3::from(g.pose.translation);
+    let rz = rotation * q.bottom.rotation.transpose();
+    let theta = rz[(1, 0)].atan2(rz[(0, 0)]);
+    let origin = rotation * q.bottom.origin.coords + translation;
+    let p3 = |a: &[f64; 3]| Point3::new(a[0], a[1], a[2]);
+    Ok((
+        Grasp {
+            bottom_face: g.bottom_face,
+            pin_faces: g.pin_faces,
+            pins: g.pins,
+            pin_tips: g.pin_tips.each_ref().map(p3),
+            jaw_separation: g.jaw_separation,
+            rotation,
+            translation,
+            theta,
+            object_xy: [origin.x, origin.y],
+            contacts: g.contacts.each_ref().map(p3),
+            equilibrium_weights: g.equilibrium_weights.clone(),
+            immobility_margin: g.immobility_margin,
+        },
+        q,
+    ))
+}
+
+/// The slices of one grasp's V(δ*), or `None` when its ICS is not found
+/// (the library's numerical failure case). Errors when the grasp does not
+/// fit the part (its pose does not rest on its bottom face, or θ₀ of the
+/// contact sinusoid is not the pose's).
+pub fn grasp_slices(
+    part: &ConvexPolyhedron,
+    g: &GraspIn,
+    params: &GripperParams,
+    n: usize,
+    k: usize,
+) -> Result<Option<IcsSlices>, String> {
+    let (grasp, q) = grasp_of(part, g, params, k)?;
+    let tol = 1e-6;
+    let rz = grasp.rotation * q.bottom.rotation.transpose();
+    if (rz[(2, 2)] - 1.0).abs() > tol {
+        return Err(format!(
+            "grasps[{k}]: the pose does not put face {} on the bottom plate",
+            g.bottom_face
+        ));
+    }
+    let Some(ics) = GraspIcs::from_quadruple(&q, &grasp, params) else {
+        return Ok(None);
+    };
+    if wrap_angle(ics.theta0 - grasp.theta).abs() > tol {
+        return Err(format!(
+            "grasps[{k}]: the pose's orientation {:.9} is not the grasp's θ₀ = {:.9} (is the JSON from another part or gripper?)",
+            grasp.theta, ics.theta0
+        ));
+    }
+    // θ₀ of the sinusoid is the pose's up to 2π: express the range around the pose's.
+    let shift = grasp.theta - ics.theta0;
+    let (a, b) = ics.theta_range;
+    let slices = (0..n)
+        .map(|i| {
+            let th = a + (b - a) * i as Real / (n - 1) as Real;
+            let v = ics.vertices(ics.delta_star, th);
+            Slice {
+                theta: th + shift,
+                triangle: v.map(|p: Point2| [p.x, p.y]),
+            }
+        })
+        .collect();
+    Ok(Some(IcsSlices {
+        theta0: ics.theta0 + shift,
+        delta0: ics.delta0,
+        delta_star: ics.delta_star,
+        theta_range: [a + shift, b + shift],
+        reference: grasp.object_xy,
+        slices,
+    }))
+}
+
+/// Slices of every grasp of a result, with a progress bar for long runs.
+pub fn grasp_result_slices(
+    r: &GraspResultIn,
+    n: usize,
+    quiet: bool,
+) -> Result<Vec<Option<IcsSlices>>, String> {
+    let part = polyhedron(&r.part)?;
+    let g = &r.gripper;
+    let params = GripperParams {
+        grid: g.grid,
+        heights: g.heights,
+        pitch: g.pitch,
+        height_step: g.height_step,
+        pin_radius: g.pin_radius,
+        ..Default::default()
+    };
+    params.validate().map_err(|e| format!("gripper: {e}"))?;
+    let bar = Progress::new(r.grasps.len() as u64, "ICS slices", quiet);
+    let mut out = Vec::with_capacity(r.grasps.len());
+    for (k, gr) in r.grasps.iter().enumerate() {
+        out.push(grasp_slices(&part, gr, &params, n, k)?);
+        bar.set(k as u64 + 1);
+    }
+    bar.finish();
+    Ok(out)
+}
+
+/// The capture triangle of every robot of a plan, recomputed from the
+/// polygon, radius, edges and start pose (the planner's own capabilities),
+/// and checked against the plan's `roles`.
+pub fn plan_capture_triangles(r: &RobotPlanIn) -> Result<Vec<CaptureOut>, String> {
+    let pts = r
+        .polygon
+        .vertices
+        .iter()
+        .map(|v| Point2::new(v[0], v[1]))
+        .collect();
+    let poly =
+        ConvexPolygon::new(pts, &Tolerances::default()).map_err(|e| format!("polygon: {e}"))?;
+    let start = ics_robots::Pose2::new(
+        r.start.translation[0],
+        r.start.translation[1],
+        r.start.theta,
+    );
+    let grasp = ics_robots::immobilizing_grasp(&poly, r.robot_radius, r.edges, start)
+        .map_err(|e| format!("the plan's grasp: {e}"))?;
+    let safety = match r.roles.first() {
+        Some(role) if role.capture_delta > 0.0 => role.plan_delta / role.capture_delta,
+        _ => return Err("\"roles\" is empty".into()),
+    };
+    let caps = ics_robots::motion::capabilities(&grasp, safety.clamp(1e-9, 1.0))
+        .map_err(|e| format!("the plan's grasp: {e}"))?;
+    let mut out = Vec::new();
+    for role in &caps.roles {
+        if let Some(given) = r.roles.iter().find(|x| x.robot == role.mover) {
+            let scale = role.plan_delta.abs().max(1.0);
+            if (given.plan_delta - role.plan_delta).abs() > 1e-6 * scale {
+                return Err(format!(
+                    "roles: robot {}'s plan_delta is {} but its grasp gives {} (is the JSON from another polygon or radius?)",
+                    role.mover, given.plan_delta, role.plan_delta
+                ));
+            }
+        }
+        out.push(CaptureOut {
+            robot: role.mover,
+            triangle: role.triangle.vertices.map(|p| [p.x, p.y]),
+        });
+    }
+    Ok(out)
+}

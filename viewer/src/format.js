@@ -1,0 +1,94 @@
+// What the list and the numbers panel show (pure; test/format.test.js).
+
+/** A number with `d` significant digits, or "—" when absent. */
+export function fmt(x, d = 4) {
+  if (x === null || x === undefined || !Number.isFinite(x)) return '—';
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  if (a >= 1e6 || a < 1e-4) return x.toExponential(d - 1);
+  return Number(x.toPrecision(d)).toString();
+}
+
+export function fmtList(xs, d = 3) {
+  return '[' + xs.map((x) => fmt(x, d)).join(', ') + ']';
+}
+
+function deg(rad) {
+  return (rad * 180) / Math.PI;
+}
+
+/** One line of the list for item k of a fixture or grasp set. */
+export function listLabel(model, item) {
+  if (model.kind === 'fixture') {
+    return `#${item.index} type ${item.type} faces ${item.faces.join(',')} margin ${fmt(item.margin, 3)}`;
+  }
+  const ds = item.ics ? item.ics.deltaStar : item.deltaStar;
+  return `#${item.index} bottom ${item.bottomFace} pins on ${item.pinFaces.join(',')} margin ${fmt(item.margin, 3)}` + (ds !== null && ds !== undefined ? ` δ* ${fmt(ds, 3)}` : '');
+}
+
+/** The numbers panel of a picked fixture or grasp: [label, value] rows. */
+export function itemNumbers(model, item) {
+  const rows = [];
+  if (model.kind === 'fixture') {
+    rows.push(['fixture', `#${item.index} (type ${item.type})`]);
+    rows.push(['faces touched', item.faces.join(', ')]);
+    rows.push(['immobility margin', fmt(item.margin, 6)]);
+    rows.push(['equilibrium weights', fmtList(item.weights, 4)]);
+    rows.push(['stable (§3.3.2)', item.stable === null ? '—' : item.stable ? 'yes' : 'no']);
+    rows.push(['plate separation δ', fmt(item.separation, 6)]);
+    rows.push(['plate levels z₁, z₂', fmtList(item.plateLevels, 4)]);
+    item.locators.forEach((l, i) => {
+      rows.push([`locator ${i}`, `plate ${l.plate}, cell [${l.cell.join(', ')}], height ${l.height}`]);
+    });
+    return rows;
+  }
+  rows.push(['grasp', `#${item.index}`]);
+  rows.push(['bottom face', String(item.bottomFace)]);
+  rows.push(['pin faces', item.pinFaces.join(', ')]);
+  rows.push(['immobility margin', fmt(item.margin, 6)]);
+  rows.push(['equilibrium weights', fmtList(item.weights, 4)]);
+  rows.push(['jaw separation δ₀', fmt(item.jaw, 6)]);
+  item.pins.forEach((p, i) => rows.push([`pin ${i}`, `cell [${p[0]}, ${p[1]}], height ${p[2]}`]));
+  const ics = item.ics;
+  const ds = ics ? ics.deltaStar : item.deltaStar;
+  const tr = ics ? ics.thetaRange : item.thetaRange;
+  rows.push(['δ* (max ICS opening)', fmt(ds, 6)]);
+  rows.push(['θ range at δ*', tr ? `${fmtList(tr, 4)} (${fmt(deg(tr[1] - tr[0]), 3)}° wide)` : '—']);
+  return rows;
+}
+
+/** Numbers of a plan model at step k. */
+export function planNumbers(model, k, state) {
+  const rows = [];
+  if (model.kind === 'manipulate') {
+    const n = model.steps.length - 1;
+    const s = model.steps[Math.min(k, n)];
+    rows.push(['step', `${k} of ${n}`]);
+    rows.push(['node', String(s.node)]);
+    rows.push(['pins [c, r, h]', s.pins.map((p) => `[${p.join(',')}]`).join(' ')]);
+    rows.push(['close to δ₀', fmt(s.closeTo, 6)]);
+    rows.push(['open to δ*', fmt(s.openTo, 6)]);
+    rows.push(['configuration x, y, θ', fmtList([s.config.x, s.config.y, s.config.theta], 5)]);
+    rows.push(['bottom face', String(s.config.bottomFace)]);
+    return rows;
+  }
+  const n = model.steps.length;
+  rows.push(['step', `${k} of ${n}`]);
+  if (k > 0) {
+    const s = model.steps[k - 1];
+    rows.push(['last move', `robot ${s.robot} ${s.motion === 'arc' ? `arc of ${fmt(deg(s.angle), 3)}°` : 'line'}`]);
+  }
+  rows.push(['polygon', state.immobilized ? 'immobilized (pose guaranteed)' : 'caged (somewhere in its ICS)']);
+  const p = state.pose;
+  rows.push([state.immobilized ? 'pose x, y, θ' : 'last guaranteed pose', fmtList([p.t[0], p.t[1], p.theta], 5)]);
+  state.robots.forEach((r, i) => rows.push([`robot ${i}`, fmtList(r, 5)]));
+  if (state.parked !== null && state.parked !== undefined) rows.push(['parked in capture triangle', `robot ${state.parked}`]);
+  if (model.grasp) {
+    const g = model.grasp;
+    rows.push(['δ* (robot 0)', fmt(g.deltaStar, 6)]);
+    rows.push(['equilibrium weights', fmtList(g.weights, 4)]);
+    if (g.thetaRange) rows.push(['θ range at δ*', fmtList(g.thetaRange, 4)]);
+    if (g.gamma !== null) rows.push(['capture angle γ', `${fmt(deg(g.gamma), 4)}°`]);
+  }
+  return rows;
+}

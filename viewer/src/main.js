@@ -1,0 +1,274 @@
+// The page: reads window.ICS_DATA (pushed by the data/*.js scripts that
+// `ics view` and `ics demo` write), lets the user pick a result, a fixture
+// or grasp, scrub ICS slices and play plans.
+
+import { readEntry } from './readers.js';
+import { icsPose, manipulationState, robotTimeline, robotsAt } from './geom.js';
+import { itemNumbers, listLabel, planNumbers } from './format.js';
+import { View3D } from './scene3d.js';
+import { fixtureGroup, graspGroup, icsGroup, manipulationGroup } from './builders.js';
+import { drawPlan, planExtent } from './plan2d.js';
+import { drawIcs } from './ics2d.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** How many rows the list shows at once (more with "show more"). */
+const LIST_PAGE = 500;
+
+const app = {
+  models: [],
+  model: null,
+  item: 0,
+  icsSlice: 0,
+  icsOn: false,
+  t: 0,
+  playing: false,
+  timeline: null,
+  extent: null,
+  view3d: null,
+  listShown: 0,
+};
+
+function setRows(table, rows) {
+  table.replaceChildren(
+    ...rows.map(([k, v]) => {
+      const tr = document.createElement('tr');
+      const th = document.createElement('th');
+      th.textContent = k;
+      const td = document.createElement('td');
+      td.textContent = v;
+      tr.append(th, td);
+      return tr;
+    }),
+  );
+}
+
+function view3d() {
+  if (!app.view3d) {
+    app.view3d = new View3D($('view3d'), (info) => {
+      $('picked').textContent = info ? info.text : 'nothing here (click the part, a plate, a locator or a pin)';
+    });
+  }
+  return app.view3d;
+}
+
+function show(id, on) {
+  $(id).hidden = !on;
+}
+
+// ------------------------------------------------------------ item lists
+
+function renderList() {
+  const m = app.model;
+  const ol = $('items');
+  const n = Math.min(m.items.length, app.listShown);
+  const frag = document.createDocumentFragment();
+  for (let k = ol.children.length; k < n; k++) {
+    const li = document.createElement('li');
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.dataset.index = String(k);
+    b.textContent = listLabel(m, m.items[k]);
+    b.addEventListener('click', () => selectItem(k));
+    li.append(b);
+    frag.append(li);
+  }
+  ol.append(frag);
+  $('more').hidden = n >= m.items.length;
+  $('more').textContent = `show ${Math.min(LIST_PAGE, m.items.length - n)} more of ${m.items.length - n}`;
+}
+
+function selectItem(k) {
+  const m = app.model;
+  app.item = k;
+  for (const b of $('items').querySelectorAll('button')) b.classList.toggle('active', Number(b.dataset.index) === k);
+  const it = m.items[k];
+  setRows($('numbers'), itemNumbers(m, it));
+  $('picked').textContent = 'click an object in the 3D view';
+  const hasIcs = m.kind === 'grasp' && it.ics && it.ics.slices.length > 0;
+  show('ics-box', hasIcs);
+  if (hasIcs) {
+    const s = $('ics-slider');
+    s.max = String(it.ics.slices.length - 1);
+    app.icsSlice = Math.floor((it.ics.slices.length - 1) / 2);
+    s.value = String(app.icsSlice);
+  } else {
+    app.icsOn = false;
+  }
+  $('ics-on').checked = app.icsOn;
+  draw3dItem(true);
+}
+
+function draw3dItem(fit) {
+  const m = app.model;
+  const it = m.items[app.item];
+  if (m.kind === 'fixture') {
+    view3d().show(fixtureGroup(m, it), fit);
+    return;
+  }
+  if (app.icsOn && it.ics) {
+    const s = it.ics.slices[app.icsSlice];
+    const c = s.triangle.reduce((a, p) => [a[0] + p[0] / 3, a[1] + p[1] / 3], [0, 0]);
+    view3d().show(icsGroup(m, it, s, icsPose(it.pose, it.ics, c[0], c[1], s.theta)), fit);
+  } else {
+    view3d().show(graspGroup(m, it), fit);
+  }
+  if (it.ics) {
+    drawIcs($('ics2d'), it, m.device, app.icsSlice);
+    $('ics-label').textContent = `θ = ${it.ics.slices[app.icsSlice].theta.toFixed(4)} rad (range ${it.ics.thetaRange.map((x) => x.toFixed(4)).join(' … ')}), δ* = ${it.ics.deltaStar.toPrecision(6)}`;
+  }
+}
+
+// ----------------------------------------------------------------- plans
+
+function planLength() {
+  const m = app.model;
+  return m.kind === 'manipulate' ? m.steps.length - 1 : m.steps.length;
+}
+
+function drawPlanAt(t) {
+  const m = app.model;
+  app.t = t;
+  const n = planLength();
+  const k = Math.min(Math.floor(t + 1e-9), n);
+  $('slider').value = String(k);
+  $('step-label').textContent = `step ${k} / ${n}`;
+  if (m.kind === 'manipulate') {
+    const st = manipulationState(m, t);
+    view3d().show(manipulationGroup(m, st, st.cells), false);
+    $('view3d').dataset.jaw = st.jaw.toFixed(6);
+    setRows($('numbers'), planNumbers(m, k));
+    return;
+  }
+  const robots = robotsAt(m, app.timeline, t);
+  const state = { ...app.timeline[k], robots };
+  const canvas = $('view2d');
+  drawPlan(canvas, m, app.extent, app.timeline, robots, state);
+  canvas.dataset.robots = JSON.stringify(robots.map((p) => p.map((x) => Number(x.toFixed(6)))));
+  setRows($('numbers'), planNumbers(m, k, state));
+}
+
+function play(on) {
+  app.playing = on;
+  $('play').textContent = on ? 'Pause' : 'Play';
+  if (!on) return;
+  const n = planLength();
+  if (app.t >= n) app.t = 0;
+  const rate = Math.max(1, n / 20) * Number($('speed').value);
+  let last = performance.now();
+  const tick = (now) => {
+    if (!app.playing) return;
+    const t = Math.min(n, app.t + ((now - last) / 1000) * rate);
+    last = now;
+    drawPlanAt(t);
+    if (t >= n) play(false);
+    else requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+}
+
+// -------------------------------------------------------------- datasets
+
+function selectModel(i) {
+  play(false);
+  const m = app.models[i];
+  app.model = m;
+  $('source').textContent = `${m.source} — ${m.kind}: ${m.part.name}`;
+  const isSet = m.kind === 'fixture' || m.kind === 'grasp';
+  const is2d = m.kind === 'robots plan' || m.kind === 'robots grasp';
+  show('list-box', isSet);
+  show('controls', !isSet);
+  show('view3d', !is2d);
+  show('view2d', is2d);
+  show('ics-box', false);
+  $('picked-box').hidden = is2d;
+  if (isSet) {
+    $('list-title').textContent = `${m.items.length} ${m.kind === 'fixture' ? 'fixtures' : 'grasps'}`;
+    $('items').replaceChildren();
+    app.listShown = LIST_PAGE;
+    renderList();
+    if (m.items.length > 0) selectItem(0);
+    else setRows($('numbers'), [['', `no ${m.kind === 'fixture' ? 'fixtures' : 'grasps'} in this result`]]);
+    return;
+  }
+  $('slider').max = String(planLength());
+  if (is2d) {
+    app.timeline = robotTimeline(m);
+    app.extent = planExtent(m, app.timeline);
+  } else {
+    view3d();
+  }
+  drawPlanAt(0);
+  if (!is2d) {
+    view3d().fit();
+    view3d().render();
+  }
+}
+
+function fail(msg) {
+  const p = document.createElement('p');
+  p.className = 'error';
+  p.textContent = msg;
+  $('errors').append(p);
+}
+
+function init() {
+  const entries = window.ICS_DATA ?? [];
+  for (const e of entries) {
+    try {
+      app.models.push(readEntry(e));
+    } catch (err) {
+      fail(`${e.source ?? 'an entry'}: ${err.message}`);
+      console.error(`ics viewer: ${e.source ?? 'an entry'}: ${err.message}`);
+    }
+  }
+  if (app.models.length === 0) {
+    fail('No results to show: this folder has no data (write one with `ics view RESULT.json...`).');
+    show('main', false);
+    return;
+  }
+  const sel = $('dataset');
+  app.models.forEach((m, i) => {
+    const o = document.createElement('option');
+    o.value = String(i);
+    o.textContent = `${m.source} (${m.kind})`;
+    sel.append(o);
+  });
+  sel.addEventListener('change', () => selectModel(Number(sel.value)));
+  $('more').addEventListener('click', () => {
+    app.listShown += LIST_PAGE;
+    renderList();
+  });
+  $('slider').addEventListener('input', () => {
+    play(false);
+    drawPlanAt(Number($('slider').value));
+  });
+  $('play').addEventListener('click', () => play(!app.playing));
+  $('ics-slider').addEventListener('input', () => {
+    app.icsSlice = Number($('ics-slider').value);
+    draw3dItem(false);
+  });
+  $('ics-on').addEventListener('change', () => {
+    app.icsOn = $('ics-on').checked;
+    draw3dItem(false);
+  });
+  window.addEventListener('resize', () => {
+    if (app.model && (app.model.kind === 'robots plan' || app.model.kind === 'robots grasp')) drawPlanAt(app.t);
+  });
+  const params = new URLSearchParams(location.search);
+  const want = Number(params.get('result') ?? 0);
+  const start = Number.isInteger(want) && want >= 0 && want < app.models.length ? want : 0;
+  sel.value = String(start);
+  selectModel(start);
+  window.icsViewer = {
+    models: app.models,
+    select: (i) => {
+      sel.value = String(i);
+      selectModel(i);
+    },
+    state: () => ({ kind: app.model.kind, item: app.item, t: app.t, icsSlice: app.icsSlice }),
+  };
+  document.body.dataset.ready = 'true';
+}
+
+init();
