@@ -9,7 +9,12 @@ export default [
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.browser } },
   },
   {
-    files: ['test/**/*.js', 'browser/**/*.mjs', '*.mjs', '*.js'],
+    files: ['test/**/*.js', '*.mjs', '*.js'],
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node } },
+  },
+  {
+    // Node, with functions that run in the page (page.evaluate).
+    files: ['browser/**/*.mjs'],
+    languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: { ...globals.node, ...globals.browser } },
   },
 ];

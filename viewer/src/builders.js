@@ -20,7 +20,7 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three';
-import { applyPose3, bounds, holeWindow } from './geom.js';
+import { applyPose3, bounds, holeWindow, partTop, plateLift } from './geom.js';
 
 export const COLORS = {
   part: 0x4a7fb5,
@@ -94,7 +94,7 @@ function plate(x0, x1, y0, y1, z, thick, face, holes, holeR, pick, opacity = 1) 
   const holeMat = new MeshBasicMaterial({ color: COLORS.hole, side: DoubleSide });
   for (const h of holes) {
     const m = new Mesh(holeGeo, holeMat);
-    m.position.set(h[0], h[1], z + face * 1e-3 * thick);
+    m.position.set(h[0], h[1], z + face * 0.05 * thick);
     g.add(m);
   }
   return g;
@@ -141,20 +141,21 @@ export function fixtureGroup(model, f) {
 
 /**
  * Gripper parts common to grasps and manipulation: the bottom plate at
- * z = 0, the top plate above the pins, the three pins and their tips.
+ * z = 0, the top plate `lift` above the jaw separation, the three pins and
+ * their tips.
  */
-function gripperGroup(model, tips, jaw, cells, window, extraPts) {
+function gripperGroup(model, tips, jaw, cells, window, extraPts, lift) {
   const d = model.device;
   const g = new Group();
   const holes = gridHoles(window[0], window[1], d.grid, d.pitch);
   const [x0, x1, y0, y1] = span(holes.concat(extraPts), 0.6 * d.pitch);
   const thick = 0.15 * d.pitch;
   g.add(plate(x0, x1, y0, y1, 0, thick, 1, [], 0, { what: 'bottom plate', text: 'bottom plate (z = 0)' }));
-  const top = jaw + 1.5 * d.radius;
+  const top = jaw + lift;
   g.add(plate(x0, x1, y0, y1, top, thick, -1, holes, 0.12 * d.pitch, { what: 'top plate', text: `top plate: jaw separation ${jaw.toPrecision(5)}` }, 0.35));
   tips.forEach((t, i) => {
     const text = `pin ${i}: cell [${cells[i][0]}, ${cells[i][1]}], height ${cells[i][2]}`;
-    if (t[2] < top) {
+    if (t[2] < top - 1e-9) {
       g.add(rod([t[0], t[1], top], t, 0.35 * d.radius, COLORS.locator, { what: 'pin', index: i, text }));
       g.add(sphere(t, d.radius, COLORS.locator, { what: 'pin', index: i, text }));
     }
@@ -166,7 +167,8 @@ function gripperGroup(model, tips, jaw, cells, window, extraPts) {
 export function graspGroup(model, gr) {
   const placed = model.part.vertices.map((v) => applyPose3(gr.pose, v));
   const window = holeWindow(gr.pins.map((p) => [p[0], p[1]]), model.device.grid);
-  const g = gripperGroup(model, gr.pinTips, gr.jaw, gr.pins, window, placed.map((p) => [p[0], p[1]]));
+  const lift = plateLift([[partTop(model.part, gr.pose), gr.jaw]], model.device.pitch);
+  const g = gripperGroup(model, gr.pinTips, gr.jaw, gr.pins, window, placed.map((p) => [p[0], p[1]]), lift);
   g.add(partMesh(model.part, gr.pose, { what: 'part', text: `${model.part.name} (grasp #${gr.index})` }));
   gr.contacts.forEach((c, i) => g.add(sphere(c, 0.3 * model.device.radius, COLORS.contact, { what: 'contact', index: i, text: `contact ${i} at [${c.map((x) => x.toPrecision(4)).join(', ')}]` })));
   return g;
@@ -182,7 +184,8 @@ export function icsGroup(model, gr, slice, pose) {
   const tips = gr.pins.map((p) => [p[0] * d.pitch, p[1] * d.pitch, gr.ics.deltaStar - p[2] * d.heightStep]);
   const placed = model.part.vertices.map((v) => applyPose3(pose, v));
   const window = holeWindow(gr.pins.map((p) => [p[0], p[1]]), d.grid);
-  const g = gripperGroup(model, tips, gr.ics.deltaStar, gr.pins, window, placed.map((p) => [p[0], p[1]]));
+  const lift = plateLift([[partTop(model.part, pose), gr.ics.deltaStar]], d.pitch);
+  const g = gripperGroup(model, tips, gr.ics.deltaStar, gr.pins, window, placed.map((p) => [p[0], p[1]]), lift);
   g.add(partMesh(model.part, pose, { what: 'part', text: `${model.part.name} inside V(δ*) at θ = ${slice.theta.toFixed(4)}` }, 0.85));
   const z = 2e-3 * d.pitch;
   const tri = new BufferGeometry().setFromPoints(slice.triangle.map((p) => new Vector3(p[0], p[1], z)));
@@ -215,14 +218,14 @@ function quat(R) {
 }
 
 /** A state of an in-hand manipulation (geom.manipulationState). */
-export function manipulationGroup(model, state, cells) {
+export function manipulationGroup(model, state, cells, lift) {
   const pose = interpolatePose(state.from, state.to, state.u);
   const all = [];
   for (const s of model.steps) for (const v of model.part.vertices) {
     const p = applyPose3(s.config.pose, v);
     all.push([p[0], p[1]]);
   }
-  const g = gripperGroup(model, state.pins, state.jaw, cells, [0, 0], all);
+  const g = gripperGroup(model, state.pins, state.jaw, cells, [0, 0], all, lift);
   g.add(partMesh(model.part, pose, { what: 'part', text: `${model.part.name} at step ${state.step}` }));
   return g;
 }

@@ -92,3 +92,34 @@ export function planNumbers(model, k, state) {
   }
   return rows;
 }
+
+/** The sort keys offered for a fixture or grasp set: [key, label]. */
+export function sortKeys(model) {
+  const keys = [
+    ['index', 'in result order'],
+    ['margin', 'largest margin first'],
+  ];
+  if (model.kind === 'grasp' && model.items.some((it) => it.ics || it.deltaStar !== null)) {
+    keys.push(['opening', 'largest δ* − δ₀ first'], ['range', 'widest ICS θ range first']);
+  }
+  return keys;
+}
+
+function opening(it) {
+  if (it.ics) return it.ics.deltaStar - it.ics.delta0;
+  return it.deltaStar !== null ? it.deltaStar - it.jaw : -Infinity;
+}
+
+function range(it) {
+  const r = it.ics ? it.ics.thetaRange : it.thetaRange;
+  return r ? r[1] - r[0] : -Infinity;
+}
+
+/** Item indices in the order of a sort key (ties keep result order). */
+export function sortOrder(model, key) {
+  const idx = model.items.map((_, k) => k);
+  const val = { margin: (it) => it.margin, opening, range }[key];
+  if (!val) return idx;
+  const v = model.items.map(val);
+  return idx.sort((a, b) => v[b] - v[a] || a - b);
+}

@@ -168,18 +168,19 @@ export function pinTips(pins, device, jaw) {
 
 /**
  * The state of an in-hand manipulation at time t ∈ [0, n] (n steps; the
- * plan's entry 0 is the start). Step k (t from k − 1 to k): the jaws are
+ * plan's entry 0 is the start), with the top plate `lift` above the jaw
+ * separation. Step k (t from k − 1 to k): the jaws are
  * open at the previous `open_to`; the old pins retract into the top plate
  * (first quarter), the new pins come out (second quarter), the jaws close
  * to `close_to` while the part settles into the new configuration, and open
  * to `open_to` again. Returns the jaw separation, the pins shown (`cells`:
  * [c, r, h] each, `pins`: their tips) and the part's pose as {from, to, u} for interpolation.
  */
-export function manipulationState(plan, t) {
+export function manipulationState(plan, t, lift) {
   const n = plan.steps.length - 1;
   const tt = clamp(t, 0, n);
   const dev = plan.device;
-  const retract = dev.heightStep * 0.5;
+  const retract = lift;
   if (tt === 0 || n === 0) {
     const s = plan.steps[0];
     return { jaw: s.openTo, pins: pinTips(s.pins, dev, s.openTo), cells: s.pins, from: s.config.pose, to: s.config.pose, u: 0, step: 0 };
@@ -213,6 +214,23 @@ export function manipulationState(plan, t) {
     v = 1;
   }
   return { jaw, pins, cells, from: prev.config.pose, to: cur.config.pose, u: v, step: k };
+}
+
+/**
+ * How far above the jaw separation the top plate is drawn: above the part
+ * at every jaw opening given (the thesis's model has only pin tips; rods
+ * and plate are not modelled, so they are drawn clear of the part).
+ * `pairs` holds [part top z, jaw separation] pairs.
+ */
+export function plateLift(pairs, pitch) {
+  let m = 0;
+  for (const [top, jaw] of pairs) m = Math.max(m, top - jaw);
+  return m + 0.6 * pitch;
+}
+
+/** The highest z of a part placed by a 3D pose. */
+export function partTop(part, pose) {
+  return Math.max(...part.vertices.map((v) => applyPose3(pose, v)[2]));
 }
 
 // ------------------------------------------------------------------ ICS

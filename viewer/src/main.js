@@ -3,8 +3,8 @@
 // or grasp, scrub ICS slices and play plans.
 
 import { readEntry } from './readers.js';
-import { icsPose, manipulationState, robotTimeline, robotsAt } from './geom.js';
-import { itemNumbers, listLabel, planNumbers } from './format.js';
+import { applyPose3, centroid, icsPose, manipulationState, partTop, plateLift, robotTimeline, robotsAt } from './geom.js';
+import { itemNumbers, listLabel, planNumbers, sortKeys, sortOrder } from './format.js';
 import { View3D } from './scene3d.js';
 import { fixtureGroup, graspGroup, icsGroup, manipulationGroup } from './builders.js';
 import { drawPlan, planExtent } from './plan2d.js';
@@ -27,6 +27,8 @@ const app = {
   extent: null,
   view3d: null,
   listShown: 0,
+  order: [],
+  lift: 0,
 };
 
 function setRows(table, rows) {
@@ -63,11 +65,13 @@ function renderList() {
   const ol = $('items');
   const n = Math.min(m.items.length, app.listShown);
   const frag = document.createDocumentFragment();
-  for (let k = ol.children.length; k < n; k++) {
+  for (let j = ol.children.length; j < n; j++) {
+    const k = app.order[j];
     const li = document.createElement('li');
     const b = document.createElement('button');
     b.type = 'button';
     b.dataset.index = String(k);
+    b.classList.toggle('active', k === app.item);
     b.textContent = listLabel(m, m.items[k]);
     b.addEventListener('click', () => selectItem(k));
     li.append(b);
@@ -76,6 +80,13 @@ function renderList() {
   ol.append(frag);
   $('more').hidden = n >= m.items.length;
   $('more').textContent = `show ${Math.min(LIST_PAGE, m.items.length - n)} more of ${m.items.length - n}`;
+}
+
+function resort(key) {
+  app.order = sortOrder(app.model, key);
+  $('items').replaceChildren();
+  app.listShown = LIST_PAGE;
+  renderList();
 }
 
 function selectItem(k) {
@@ -130,12 +141,12 @@ function drawPlanAt(t) {
   const m = app.model;
   app.t = t;
   const n = planLength();
-  const k = Math.min(Math.floor(t + 1e-9), n);
+  const k = Math.max(0, Math.min(Math.floor(t + 1e-9), n));
   $('slider').value = String(k);
   $('step-label').textContent = `step ${k} / ${n}`;
   if (m.kind === 'manipulate') {
-    const st = manipulationState(m, t);
-    view3d().show(manipulationGroup(m, st, st.cells), false);
+    const st = manipulationState(m, t, app.lift);
+    view3d().show(manipulationGroup(m, st, st.cells, app.lift), false);
     $('view3d').dataset.jaw = st.jaw.toFixed(6);
     setRows($('numbers'), planNumbers(m, k));
     return;
@@ -158,7 +169,8 @@ function play(on) {
   let last = performance.now();
   const tick = (now) => {
     if (!app.playing) return;
-    const t = Math.min(n, app.t + ((now - last) / 1000) * rate);
+    // The first frame's timestamp may precede `last`.
+    const t = Math.min(n, app.t + (Math.max(0, now - last) / 1000) * rate);
     last = now;
     drawPlanAt(t);
     if (t >= n) play(false);
@@ -184,9 +196,17 @@ function selectModel(i) {
   $('picked-box').hidden = is2d;
   if (isSet) {
     $('list-title').textContent = `${m.items.length} ${m.kind === 'fixture' ? 'fixtures' : 'grasps'}`;
-    $('items').replaceChildren();
-    app.listShown = LIST_PAGE;
-    renderList();
+    const sort = $('sort');
+    sort.replaceChildren(
+      ...sortKeys(m).map(([key, label]) => {
+        const o = document.createElement('option');
+        o.value = key;
+        o.textContent = label;
+        return o;
+      }),
+    );
+    app.item = 0;
+    resort('index');
     if (m.items.length > 0) selectItem(0);
     else setRows($('numbers'), [['', `no ${m.kind === 'fixture' ? 'fixtures' : 'grasps'} in this result`]]);
     return;
@@ -196,6 +216,7 @@ function selectModel(i) {
     app.timeline = robotTimeline(m);
     app.extent = planExtent(m, app.timeline);
   } else {
+    app.lift = plateLift(m.steps.map((s) => [partTop(m.part, s.config.pose), s.closeTo]), m.device.pitch);
     view3d();
   }
   drawPlanAt(0);
@@ -235,6 +256,7 @@ function init() {
     sel.append(o);
   });
   sel.addEventListener('change', () => selectModel(Number(sel.value)));
+  $('sort').addEventListener('change', () => resort($('sort').value));
   $('more').addEventListener('click', () => {
     app.listShown += LIST_PAGE;
     renderList();
@@ -266,7 +288,12 @@ function init() {
       sel.value = String(i);
       selectModel(i);
     },
-    state: () => ({ kind: app.model.kind, item: app.item, t: app.t, icsSlice: app.icsSlice }),
+    state: () => ({ kind: app.model.kind, item: app.item, t: app.t, playing: app.playing, icsSlice: app.icsSlice }),
+    // Where the picked fixture's or grasp's part is drawn (for tests).
+    screenOfPart: () => {
+      const it = app.model.items[app.item];
+      return view3d().screenOf(centroid(app.model.part.vertices.map((v) => applyPose3(it.pose, v))));
+    },
   };
   document.body.dataset.ready = 'true';
 }

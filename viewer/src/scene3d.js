@@ -116,6 +116,13 @@ export class View3D {
     this.render();
   }
 
+  /** Canvas pixel coordinates (CSS pixels) of a world point. */
+  screenOf(p) {
+    const v = new Vector3(p[0], p[1], p[2]).project(this.camera);
+    const el = this.renderer.domElement;
+    return [((v.x + 1) / 2) * el.clientWidth, ((1 - v.y) / 2) * el.clientHeight];
+  }
+
   render() {
     this.renderer.render(this.scene, this.camera);
   }
