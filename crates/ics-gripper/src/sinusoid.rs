@@ -63,11 +63,12 @@ impl ContactSinusoid {
     /// [`theta0`](Self::theta0) (in `(−π, π]`), so its ends may lie outside
     /// `(−π, π]`.
     pub fn orientation_range(&self, delta: Real) -> Option<(Real, Real)> {
-        if self.amplitude <= 0.0 {
+        if self.amplitude <= 0.0 || delta < self.delta0() {
             return None;
         }
-        let c = (delta - self.offset) / self.amplitude; // cos(θ − α)
-        if !(-1.0..=1.0).contains(&c) {
+        // cos(θ − α); at δ = δ₀ the division may round just below −1.
+        let c = ((delta - self.offset) / self.amplitude).max(-1.0);
+        if c > 1.0 {
             return None;
         }
         let half = PI - c.acos(); // distance from θ₀
@@ -101,4 +102,35 @@ pub fn grasp_sinusoid(
     });
     let h = [0, 1, 2].map(|i| g.pins[i][2] as Real * params.height_step);
     ContactSinusoid::new(&q, &pos, &h)
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::ContactSinusoid;
+
+    #[test]
+    fn the_range_at_delta0_is_the_immobilizing_orientation_despite_rounding() {
+        // With A = 0.3, B = 1.1, (δ₀ − B)/A rounds to just below −1.
+        let (a, b): (f64, f64) = (0.3, 1.1);
+        assert!(((b - a) - b) / a < -1.0, "the case exercises the rounding");
+        for (a, b) in [
+            (0.1, 0.7),
+            (0.3, 1.1),
+            (1.0 / 3.0, 2.0 / 7.0),
+            (0.123456789, 5.5),
+        ] {
+            let s = ContactSinusoid {
+                amplitude: a,
+                alpha: 0.2,
+                offset: b,
+            };
+            let (lo, hi) = s.orientation_range(s.delta0()).expect("δ₀ is in range");
+            assert!(
+                (lo - s.theta0()).abs() < 1e-6 && (hi - s.theta0()).abs() < 1e-6,
+                "{lo} {hi}"
+            );
+            assert!(s.orientation_range(s.delta0() - 1e-9).is_none());
+            assert!(s.orientation_range(b + a + 1e-9).is_none());
+        }
+    }
 }

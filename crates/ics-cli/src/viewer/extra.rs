@@ -235,3 +235,167 @@ pub fn plan_capture_triangles(r: &RobotPlanIn) -> Result<Vec<CaptureOut>, String
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ics_core::math::rot_z;
+    use ics_gripper::{enumerate_grasps, Pruning};
+
+    fn grasp_in(g: &Grasp) -> GraspIn {
+        serde_json::from_value(crate::cmd::grasp::grasp_json(g)).expect("documented grasp JSON")
+    }
+
+    /// Signed distances (positive inside the part) of the three pin tips
+    /// from their faces' planes, with the part's object frame at (x, y, θ)
+    /// and the jaws at δ: computed in 3D from the grasp's pose, not from the
+    /// constraint lines the slices come from.
+    fn pin_depths(
+        part: &ConvexPolyhedron,
+        g: &Grasp,
+        p: &GripperParams,
+        x: Real,
+        y: Real,
+        th: Real,
+        delta: Real,
+    ) -> [Real; 3] {
+        let rz = rot_z(th - g.theta);
+        let rot = rz * g.rotation;
+        let p0 = Vector3::new(g.object_xy[0], g.object_xy[1], 0.0);
+        let t = Vector3::new(x, y, 0.0) - rz * (p0 - g.translation);
+        [0, 1, 2].map(|i| {
+            let tip = Vector3::new(
+                g.pins[i][0] as Real * p.pitch,
+                g.pins[i][1] as Real * p.pitch,
+                delta - g.pins[i][2] as Real * p.height_step,
+            );
+            let local = Point3::from(rot.transpose() * (tip - t));
+            part.plane(g.pin_faces[i]).signed_distance(&local)
+        })
+    }
+
+    #[test]
+    fn slices_are_where_the_pins_clear_their_faces_checked_in_3d() {
+        let part = ics_core::shapes::builtin_tetrahedron();
+        let params = GripperParams::default();
+        let set = enumerate_grasps(&part, &params, Pruning::Full, &|_| {}).unwrap();
+        let r = params.pin_radius;
+        let mut checked = 0;
+        let mut outside_hits = 0;
+        for g in set.grasps.iter().step_by(37) {
+            let Some(s) = grasp_slices(&part, &grasp_in(g), &params, 9, 0).unwrap() else {
+                continue;
+            };
+            assert!(
+                (s.reference[0] - g.object_xy[0]).abs() < 1e-9
+                    && (s.reference[1] - g.object_xy[1]).abs() < 1e-9
+            );
+            assert!(wrap_angle(s.theta0 - g.theta).abs() < 1e-9);
+            assert!(s.theta_range[0] <= s.theta0 + 1e-9 && s.theta0 <= s.theta_range[1] + 1e-9);
+            // At the immobilizing configuration and δ₀ every pin touches its face.
+            for d in pin_depths(
+                &part,
+                g,
+                &params,
+                g.object_xy[0],
+                g.object_xy[1],
+                g.theta,
+                s.delta0,
+            ) {
+                assert!((d + r).abs() < 1e-6, "touching at δ₀: {d}");
+            }
+            for sl in &s.slices {
+                let c = sl
+                    .triangle
+                    .iter()
+                    .fold([0.0, 0.0], |a, p| [a[0] + p[0] / 3.0, a[1] + p[1] / 3.0]);
+                // Vertices and centroid: every pin clear (or touching).
+                for q in sl.triangle.iter().chain(std::iter::once(&c)) {
+                    for d in pin_depths(&part, g, &params, q[0], q[1], sl.theta, s.delta_star) {
+                        assert!(
+                            d <= -r + 1e-6,
+                            "pin inside the grown face at a slice point: {d}"
+                        );
+                    }
+                    checked += 1;
+                }
+                // Beyond each vertex, away from the centroid: some pin hits its face.
+                for q in &sl.triangle {
+                    let dx = q[0] - c[0];
+                    let dy = q[1] - c[1];
+                    let n = (dx * dx + dy * dy).sqrt();
+                    if n < 1e-6 {
+                        continue;
+                    }
+                    let out = [q[0] + 0.05 * dx / n, q[1] + 0.05 * dy / n];
+                    let d = pin_depths(&part, g, &params, out[0], out[1], sl.theta, s.delta_star);
+                    assert!(
+                        d.iter().any(|&d| d > -r),
+                        "outside the slice yet all pins clear: {d:?}"
+                    );
+                    outside_hits += 1;
+                }
+            }
+        }
+        assert!(
+            checked > 100 && outside_hits > 50,
+            "{checked} {outside_hits}"
+        );
+    }
+
+    #[test]
+    fn a_grasp_of_another_part_is_refused() {
+        let tet = ics_core::shapes::builtin_tetrahedron();
+        let params = GripperParams::default();
+        let g = &enumerate_grasps(&tet, &params, Pruning::Full, &|_| {})
+            .unwrap()
+            .grasps[0];
+        let mut gi = grasp_in(g);
+        // Turn the pose about z: θ₀ of the faces no longer matches it.
+        let r = rot_z(0.4) * g.rotation;
+        for i in 0..3 {
+            for j in 0..3 {
+                gi.pose.rotation[i][j] = r[(i, j)];
+            }
+        }
+        let e = grasp_slices(&tet, &gi, &params, 5, 7).unwrap_err();
+        assert!(e.starts_with("grasps[7]:") && e.contains("θ₀"), "{e}");
+        gi.bottom_face = 9;
+        assert!(grasp_slices(&tet, &gi, &params, 5, 7)
+            .unwrap_err()
+            .contains("face 9"));
+    }
+
+    #[test]
+    fn capture_triangles_hold_the_opened_start_robot() {
+        let (name, tri) = ics_io::load_polygon("triangle").unwrap();
+        let start = ics_robots::Pose2::new(30.0, -10.0, 0.4);
+        let goal = ics_robots::Pose2::new(200.0, 50.0, 1.0);
+        let p =
+            ics_robots::plan(&tri, 31.0, start, goal, &ics_robots::PlanOptions::default()).unwrap();
+        let v = crate::cmd::robots::plan_json(&name, &p, 0, 0.0);
+        let r: RobotPlanIn = serde_json::from_value(v).unwrap();
+        let caps = plan_capture_triangles(&r).unwrap();
+        assert_eq!(
+            caps.iter().map(|c| c.robot).collect::<Vec<_>>(),
+            vec![0, 1, 2]
+        );
+        // Robot 0 starts opened by its plan δ: inside its capture triangle at the start pose.
+        let t0 = &caps[0].triangle;
+        let q = start.inverse_apply(&Point2::new(r.robots_start[0][0], r.robots_start[0][1]));
+        let cross = |a: [f64; 2], b: [f64; 2], p: Point2| {
+            (b[0] - a[0]) * (p.y - a[1]) - (b[1] - a[1]) * (p.x - a[0])
+        };
+        let s: Vec<f64> = (0..3).map(|k| cross(t0[k], t0[(k + 1) % 3], q)).collect();
+        assert!(
+            s.iter().all(|&x| x >= -1e-6) || s.iter().all(|&x| x <= 1e-6),
+            "{s:?}"
+        );
+        // A plan JSON whose roles disagree with its polygon is refused.
+        let mut bad = r;
+        bad.robot_radius = 20.0;
+        assert!(plan_capture_triangles(&bad)
+            .unwrap_err()
+            .contains("plan_delta"));
+    }
+}
