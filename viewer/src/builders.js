@@ -227,5 +227,9 @@ export function manipulationGroup(model, state, cells, lift) {
   }
   const g = gripperGroup(model, state.pins, state.jaw, cells, [0, 0], all, lift);
   g.add(partMesh(model.part, pose, { what: 'part', text: `${model.part.name} at step ${state.step}` }));
+  // The goal, faint.
+  const goal = partMesh(model.part, model.steps[model.steps.length - 1].config.pose, null, 0.18);
+  goal.children[0].material.depthWrite = false;
+  g.add(goal);
   return g;
 }

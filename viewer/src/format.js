@@ -20,10 +20,10 @@ function deg(rad) {
 /** One line of the list for item k of a fixture or grasp set. */
 export function listLabel(model, item) {
   if (model.kind === 'fixture') {
-    return `#${item.index} type ${item.type} faces ${item.faces.join(',')} margin ${fmt(item.margin, 3)}`;
+    return `#${item.index} type ${item.type}, faces ${item.faces.join(',')}, margin ${fmt(item.margin, 3)}`;
   }
   const ds = item.ics ? item.ics.deltaStar : item.deltaStar;
-  return `#${item.index} bottom ${item.bottomFace} pins on ${item.pinFaces.join(',')} margin ${fmt(item.margin, 3)}` + (ds !== null && ds !== undefined ? ` δ* ${fmt(ds, 3)}` : '');
+  return `#${item.index} bottom ${item.bottomFace}, pins ${item.pinFaces.join(',')}, margin ${fmt(item.margin, 3)}` + (ds !== null && ds !== undefined ? `, δ* ${fmt(ds, 3)}` : '');
 }
 
 /** The numbers panel of a picked fixture or grasp: [label, value] rows. */

@@ -133,3 +133,12 @@ test('ICS pose: the object frame origin goes to (x, y) and rotations compose abo
   const same = icsPose(pose, ics, 1.5, 2.5, 0.3);
   closeV(same.t, pose.t);
 });
+
+test('the ICS stack puts larger θ higher and keeps θ₀ at the plane', async () => {
+  const { stackPoint, sliceColor } = await import('../src/ics2d.js');
+  const a = stackPoint(1, 2, 0.5, 0.5, 3);
+  const b = stackPoint(1, 2, 0.7, 0.5, 3);
+  close(b[1] - a[1], 0.6);
+  close(a[0], b[0]);
+  assert.notEqual(sliceColor(0, 5), sliceColor(4, 5));
+});
