@@ -2,12 +2,12 @@
 //! (thesis §4.4).
 
 use crate::bad_input;
-use crate::cmd::grasp::{gripper_json, part_json, plan, GripperOpts};
 use crate::json::{m3, num, v3};
+use crate::legacy::{gripper_json, part_json, plan};
+use crate::opts::GripperOpts;
 use clap::Args;
-use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::{Real, Vector3};
-use ics_gripper::{CaptureGraph, EdgeMethod, Grasp, GraspIcs, GripperParams, Pruning};
+use ics_gripper::{CaptureGraph, EdgeMethod, Pruning};
 use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -57,28 +57,19 @@ fn parse_pose(s: &str, what: &str) -> anyhow::Result<Pose> {
     Ok(Pose::Config(x, y, th))
 }
 
-/// δ* and the orientation range of every grasp (`None` when not found).
-pub fn ics_of_grasps(
-    part: &ConvexPolyhedron,
-    grasps: &[Grasp],
-    p: &GripperParams,
-) -> Vec<Option<GraspIcs>> {
-    grasps.iter().map(|g| GraspIcs::new(part, g, p)).collect()
-}
-
 /// The JSON of a node's configuration.
 pub fn config_json(g: &CaptureGraph, n: usize) -> Value {
     let c = g.config(n);
     let nd = g.nodes[n];
     let gr = &g.grasps[nd.grasp as usize];
-    let t =
-        gr.translation + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
+    let t = gr.pose.translation
+        + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
     json!({
         "bottom_face": c.bottom_face,
         "x": num(c.x),
         "y": num(c.y),
         "theta": num(c.theta),
-        "rotation": m3(&gr.rotation),
+        "rotation": m3(&gr.pose.rotation),
         "translation": v3(&t),
     })
 }

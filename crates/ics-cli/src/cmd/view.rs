@@ -2,6 +2,7 @@
 //! `ics fixture|grasp|manipulate|robots grasp|robots plan --json`.
 
 use crate::bad_input;
+use crate::out::OutDir;
 use crate::viewer::{self, Options};
 use clap::Args;
 use std::path::PathBuf;
@@ -13,7 +14,7 @@ pub struct ViewArgs {
     /// `ics robots plan` (with --json); the kind of each is detected
     #[arg(required = true, value_name = "RESULT.json")]
     pub results: Vec<PathBuf>,
-    /// Output folder; replaced only if an earlier `ics view` wrote it
+    /// Output folder, written as a whole; replaced only if ics wrote it
     #[arg(long, default_value = "ics-view")]
     pub out: PathBuf,
     /// Obstacles drawn with robot plans: the --obstacles FILE given to `ics robots plan`
@@ -31,7 +32,7 @@ pub fn run(a: ViewArgs) -> anyhow::Result<()> {
     if !(2..=400).contains(&a.slices) {
         bad_input!("--slices must be between 2 and 400 (got {})", a.slices);
     }
-    viewer::check_target(&a.out)?;
+    let dir = OutDir::prepare(&a.out)?;
     let obstacles = match &a.obstacles {
         Some(f) => Some(
             ics_io::load_obstacles_file(f)?
@@ -55,7 +56,10 @@ pub fn run(a: ViewArgs) -> anyhow::Result<()> {
         };
         entries.push(viewer::prepare(&shown, &bytes, &opts)?);
     }
-    let path = viewer::write_folder(&a.out, &viewer::files(&entries)?)?;
-    println!("wrote {}", path.join("index.html").display());
+    for (rel, text) in viewer::files(&entries)? {
+        dir.write(&rel, text)?;
+    }
+    let path = dir.commit()?;
+    crate::outln!("wrote {}", path.join("index.html").display());
     Ok(())
 }

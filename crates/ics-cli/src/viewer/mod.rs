@@ -10,12 +10,10 @@
 //! extra})`.
 
 mod extra;
-mod folder;
 mod inputs;
 mod kind;
 
 pub use extra::{CaptureOut, IcsSlices};
-pub use folder::{check_target, write_folder};
 pub use kind::Kind;
 
 use crate::error::InputError;
