@@ -174,7 +174,7 @@ fn writes_a_self_contained_folder_for_every_kind() {
     assert_eq!(
         listing(&out),
         [
-            ".ics-view",
+            ".ics-output",
             "data",
             "ics-viewer.css",
             "ics-viewer.js",
@@ -293,6 +293,7 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
             "--quiet",
         ],
     );
+    // A manipulation result without a plan (what an unreachable goal gives).
     let mut unreachable: Value = serde_json::from_slice(
         &ics(
             &[
@@ -301,7 +302,7 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
                 "--from",
                 "node:0",
                 "--to",
-                "node:5000",
+                "node:100",
                 "--json",
                 "--quiet",
             ],
@@ -310,10 +311,8 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
         .stdout,
     )
     .unwrap();
-    assert!(
-        unreachable["plan"].is_null(),
-        "the test needs an unreachable goal"
-    );
+    unreachable["plan"] = Value::Null;
+    unreachable["steps"] = Value::Null;
     std::fs::write(d.join("noplan.json"), unreachable.to_string()).unwrap();
     unreachable["command"] = Value::from("jamming");
     std::fs::write(d.join("jamming.json"), unreachable.to_string()).unwrap();
@@ -387,8 +386,8 @@ fn refuses_to_replace_a_folder_it_did_not_write() {
     std::fs::write(d.join("mine/notes.txt"), "keep me").unwrap();
     std::fs::write(d.join("file"), "x").unwrap();
     for (out, want) in [
-        ("mine", "was not written by ics view"),
-        ("file", "is not a folder"),
+        ("mine", "is a folder that ics did not write"),
+        ("file", "is an existing file, not a folder"),
     ] {
         let o = ics(&["view", "rgrasp.json", "--out", out], &d);
         assert_eq!(o.status.code(), Some(2));
@@ -401,6 +400,6 @@ fn refuses_to_replace_a_folder_it_did_not_write() {
     // The default folder name.
     let o = ics(&["view", "rgrasp.json"], &d);
     assert!(o.status.success());
-    assert!(d.join("ics-view/index.html").is_file() && d.join("ics-view/.ics-view").is_file());
+    assert!(d.join("ics-view/index.html").is_file() && d.join("ics-view/.ics-output").is_file());
     std::fs::remove_dir_all(&d).ok();
 }

@@ -60,6 +60,6 @@ pub fn run(a: ViewArgs) -> anyhow::Result<()> {
         dir.write(&rel, text)?;
     }
     let path = dir.commit()?;
-    crate::outln!("wrote {}", path.join("index.html").display());
+    crate::outln!("wrote {}", path.join("index.html").display())?;
     Ok(())
 }

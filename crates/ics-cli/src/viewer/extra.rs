@@ -6,7 +6,7 @@
 use super::inputs::{GraspIn, GraspResultIn, PolyhedronIn, RobotPlanIn};
 use crate::progress::Progress;
 use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
-use ics_core::math::{wrap_angle, Matrix3, Point2, Point3, Real, Vector3};
+use ics_core::math::{wrap_angle, Point2, Point3, Real};
 use ics_core::Tolerances;
 use ics_gripper::{Grasp, GraspIcs, GripperParams, Quadruple};
 use serde::Serialize;
@@ -85,14 +85,10 @@ fn grasp_of(
                 g.bottom_face, g.pin_faces
             )
         })?;
-    let r = &g.pose.rotation;
-    let rotation = Matrix3::new(
-        r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
-    );
-    let translation = Vector3::from(g.pose.translation);
-    let rz = rotation * q.bottom.rotation.transpose();
+    let pose = g.pose;
+    let rz = pose.rotation * q.bottom.rotation.transpose();
     let theta = rz[(1, 0)].atan2(rz[(0, 0)]);
-    let origin = rotation * q.bottom.origin.coords + translation;
+    let origin = pose.apply(&q.bottom.origin);
     let p3 = |a: &[f64; 3]| Point3::new(a[0], a[1], a[2]);
     Ok((
         Grasp {
@@ -101,8 +97,7 @@ fn grasp_of(
             pins: g.pins,
             pin_tips: g.pin_tips.each_ref().map(p3),
             jaw_separation: g.jaw_separation,
-            rotation,
-            translation,
+            pose,
             theta,
             object_xy: [origin.x, origin.y],
             contacts: g.contacts.each_ref().map(p3),
@@ -126,7 +121,7 @@ pub fn grasp_slices(
 ) -> Result<Option<IcsSlices>, String> {
     let (grasp, q) = grasp_of(part, g, params, k)?;
     let tol = 1e-6;
-    let rz = grasp.rotation * q.bottom.rotation.transpose();
+    let rz = grasp.pose.rotation * q.bottom.rotation.transpose();
     if (rz[(2, 2)] - 1.0).abs() > tol {
         return Err(format!(
             "grasps[{k}]: the pose does not put face {} on the bottom plate",
@@ -204,11 +199,7 @@ pub fn plan_capture_triangles(r: &RobotPlanIn) -> Result<Vec<CaptureOut>, String
         .collect();
     let poly =
         ConvexPolygon::new(pts, &Tolerances::default()).map_err(|e| format!("polygon: {e}"))?;
-    let start = ics_robots::Pose2::new(
-        r.start.translation[0],
-        r.start.translation[1],
-        r.start.theta,
-    );
+    let start = r.start;
     let grasp = ics_robots::immobilizing_grasp(&poly, r.robot_radius, r.edges, start)
         .map_err(|e| format!("the plan's grasp: {e}"))?;
     let safety = match r.roles.first() {
@@ -239,11 +230,12 @@ pub fn plan_capture_triangles(r: &RobotPlanIn) -> Result<Vec<CaptureOut>, String
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ics_core::math::rot_z;
+    use ics_core::math::{rot_z, Pose2, Vector3};
     use ics_gripper::{enumerate_grasps, Pruning};
 
     fn grasp_in(g: &Grasp) -> GraspIn {
-        serde_json::from_value(crate::cmd::grasp::grasp_json(g)).expect("documented grasp JSON")
+        serde_json::from_value(ics_core::output::to_value(g).unwrap())
+            .expect("documented grasp JSON")
     }
 
     /// Signed distances (positive inside the part) of the three pin tips
@@ -260,9 +252,9 @@ mod tests {
         delta: Real,
     ) -> [Real; 3] {
         let rz = rot_z(th - g.theta);
-        let rot = rz * g.rotation;
+        let rot = rz * g.pose.rotation;
         let p0 = Vector3::new(g.object_xy[0], g.object_xy[1], 0.0);
-        let t = Vector3::new(x, y, 0.0) - rz * (p0 - g.translation);
+        let t = Vector3::new(x, y, 0.0) - rz * (p0 - g.pose.translation);
         [0, 1, 2].map(|i| {
             let tip = Vector3::new(
                 g.pins[i][0] as Real * p.pitch,
@@ -352,12 +344,7 @@ mod tests {
             .grasps[0];
         let mut gi = grasp_in(g);
         // Turn the pose about z: θ₀ of the faces no longer matches it.
-        let r = rot_z(0.4) * g.rotation;
-        for i in 0..3 {
-            for j in 0..3 {
-                gi.pose.rotation[i][j] = r[(i, j)];
-            }
-        }
+        gi.pose.rotation = rot_z(0.4) * g.pose.rotation;
         let e = grasp_slices(&tet, &gi, &params, 5, 7).unwrap_err();
         assert!(e.starts_with("grasps[7]:") && e.contains("θ₀"), "{e}");
         gi.bottom_face = 9;
@@ -369,8 +356,8 @@ mod tests {
     #[test]
     fn capture_triangles_hold_the_opened_start_robot() {
         let (name, tri) = ics_io::load_polygon("triangle").unwrap();
-        let start = ics_robots::Pose2::new(30.0, -10.0, 0.4);
-        let goal = ics_robots::Pose2::new(200.0, 50.0, 1.0);
+        let start = Pose2::new(30.0, -10.0, 0.4);
+        let goal = Pose2::new(200.0, 50.0, 1.0);
         let p =
             ics_robots::plan(&tri, 31.0, start, goal, &ics_robots::PlanOptions::default()).unwrap();
         let v = crate::cmd::robots::plan_json(&name, &p, 0, 0.0);

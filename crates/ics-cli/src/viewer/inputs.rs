@@ -5,25 +5,8 @@
 //! deserialized (that is the check); the page reads their values.
 #![allow(dead_code)]
 
+use ics_core::math::{Pose2, Pose3};
 use serde::Deserialize;
-
-/// A 3D pose: `p ↦ R p + t`, R row-major.
-#[derive(Deserialize, Debug, Clone)]
-pub struct Pose3In {
-    /// Rotation rows.
-    pub rotation: [[f64; 3]; 3],
-    /// Translation.
-    pub translation: [f64; 3],
-}
-
-/// A 2D pose `p ↦ R(θ) p + t`.
-#[derive(Deserialize, Debug, Clone)]
-pub struct Pose2In {
-    /// Orientation.
-    pub theta: f64,
-    /// Translation.
-    pub translation: [f64; 2],
-}
 
 /// A polyhedral part.
 #[derive(Deserialize, Debug)]
@@ -70,7 +53,7 @@ pub struct GraspIn {
     /// δ₀.
     pub jaw_separation: f64,
     /// Part → gripper frame.
-    pub pose: Pose3In,
+    pub pose: Pose3,
     /// Contact points.
     pub contacts: [[f64; 3]; 3],
     /// λ.
@@ -113,7 +96,7 @@ pub struct FixtureIn {
     /// `[z₁, z₂]`.
     pub plate_levels: [f64; 2],
     /// Part → world.
-    pub pose: Pose3In,
+    pub pose: Pose3,
     /// Contact points.
     pub contacts: [[f64; 3]; 4],
     /// λ.
@@ -206,7 +189,7 @@ pub struct RobotStepIn {
     /// Arc angle.
     pub angle: Option<f64>,
     /// The pose when immobilized after the step.
-    pub pose_after: Option<Pose2In>,
+    pub pose_after: Option<Pose2>,
 }
 
 /// A role of `ics robots plan`.
@@ -231,7 +214,7 @@ pub struct RobotPlanIn {
     /// The grasped edges.
     pub edges: [usize; 3],
     /// The start pose.
-    pub start: Pose2In,
+    pub start: Pose2,
     /// Robot centres before the first step.
     pub robots_start: [[f64; 2]; 3],
     /// One per robot.
@@ -258,7 +241,7 @@ pub struct RobotGraspIn {
     /// Robot radius.
     pub robot_radius: f64,
     /// The pose.
-    pub pose: Pose2In,
+    pub pose: Pose2,
     /// δ*.
     pub delta_star: f64,
     /// Region I.

@@ -194,7 +194,8 @@ pub fn files(entries: &[Entry]) -> anyhow::Result<Vec<(String, String)>> {
     let mut scripts = String::new();
     for (k, e) in entries.iter().enumerate() {
         let rel = format!("data/{k:03}.js");
-        let json = serde_json::to_string(e)?;
+        // Every number rounded to 12 significant digits, as in the results.
+        let json = ics_core::output::to_line(e)?;
         out.push((
             rel.clone(),
             format!("(window.ICS_DATA = window.ICS_DATA || []).push({json});\n"),
