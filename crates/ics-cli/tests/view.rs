@@ -204,10 +204,10 @@ fn writes_a_self_contained_folder_for_every_kind() {
             "robots plan"
         ]
     );
-    // The results are passed through unchanged.
+    // The results are passed through unchanged (up to the 12-digit rounding of every output).
     for (x, f) in e.iter().zip(&files) {
         let original: Value = serde_json::from_slice(&std::fs::read(f).unwrap()).unwrap();
-        assert_eq!(x["result"], original);
+        assert_eq!(x["result"], ics_core::output::to_value(&original).unwrap());
         assert_eq!(
             x["source"],
             f.file_name().unwrap().to_string_lossy().as_ref()
