@@ -154,7 +154,7 @@ function drawPlanAt(t) {
   const robots = robotsAt(m, app.timeline, t);
   const state = { ...app.timeline[k], robots };
   const canvas = $('view2d');
-  drawPlan(canvas, m, app.extent, app.timeline, robots, state);
+  drawPlan(canvas, m, app.extent, app.timeline, robots, state, t);
   canvas.dataset.robots = JSON.stringify(robots.map((p) => p.map((x) => Number(x.toFixed(6)))));
   setRows($('numbers'), planNumbers(m, k, state));
 }

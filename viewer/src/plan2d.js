@@ -2,7 +2,7 @@
 // pose (solid when immobilized, dashed while only caged), the goal, the
 // robots (discs) and the capture triangle of the parked robot.
 
-import { applyPose2, bounds, captureTriangleAt } from './geom.js';
+import { applyPose2, bounds, captureTriangleAt, stepPoint } from './geom.js';
 
 const ROBOT_COLORS = ['#d55e00', '#0072b2', '#009e73'];
 
@@ -41,8 +41,27 @@ function path(ctx, tf, pts) {
   ctx.closePath();
 }
 
+/** Draw the robots' paths up to time t (lines and arcs, one colour per robot). */
+function trails(ctx, tf, plan, t) {
+  const n = Math.min(plan.steps.length, Math.ceil(t));
+  ctx.lineWidth = 1.2;
+  for (let k = 0; k < n; k++) {
+    const s = plan.steps[k];
+    const u = Math.min(1, t - k);
+    ctx.strokeStyle = ROBOT_COLORS[s.robot] + '99';
+    ctx.beginPath();
+    const m = s.motion === 'arc' ? 12 : 1;
+    for (let j = 0; j <= m; j++) {
+      const q = tf.map(stepPoint(s, (u * j) / m));
+      if (j === 0) ctx.moveTo(q[0], q[1]);
+      else ctx.lineTo(q[0], q[1]);
+    }
+    ctx.stroke();
+  }
+}
+
 /** Draw the plan at time t with robots at `robots` and the state of its step. */
-export function drawPlan(canvas, plan, extent, timeline, robots, state) {
+export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
   const dpr = window.devicePixelRatio || 1;
   const w = canvas.clientWidth;
   const h = canvas.clientHeight;
@@ -103,6 +122,7 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
+  trails(ctx, tf, plan, t);
   robots.forEach((p, i) => {
     const q = tf.map(p);
     ctx.beginPath();

@@ -45,6 +45,9 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     for (k, (rel, what)) in RESULTS.iter().enumerate() {
         let opts = Options {
             obstacles: rel.contains("obstacles").then(|| Vec::clone(&obstacles)),
+            // Fewer slices than `ics view`'s default keep the report small
+            // (thousands of grasps).
+            slices: 12,
             ..Options::default()
         };
         entries.push(viewer::prepare(rel, &r.read(rel)?, &opts)?);
