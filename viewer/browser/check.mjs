@@ -99,9 +99,12 @@ page.on('request', (r) => {
 });
 
 async function open(k) {
+  const t = Date.now();
   await page.goto(`${base}?result=${k}`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
-  return page.evaluate(() => window.icsViewer.state().kind);
+  const kind = await page.evaluate(() => window.icsViewer.state().kind);
+  console.log(`     result ${k} (${kind}) ready in ${Date.now() - t} ms`);
+  return kind;
 }
 
 async function shot(sel, name) {
