@@ -27,6 +27,7 @@ export const COLORS = {
   plate: 0xb9bec4,
   hole: 0x50565c,
   locator: 0xd55e00,
+  locator2: 0x009e73,
   contact: 0xc00000,
   ics: 0x2a9d8f,
 };
@@ -132,8 +133,10 @@ export function fixtureGroup(model, f) {
     const z = f.plateLevels[l.plate - 1];
     const base = [l.center[0], l.center[1], z];
     const text = `locator ${i}: plate ${l.plate}, cell [${l.cell.join(', ')}], height ${l.height}`;
-    g.add(rod(base, l.center, 0.35 * d.radius, COLORS.locator, { what: 'locator', index: i, text }));
-    g.add(sphere(l.center, d.radius, COLORS.locator, { what: 'locator', index: i, text }));
+    // As in the SVG pictures: plate-1 locators orange, plate-2 green.
+    const color = l.plate === 1 ? COLORS.locator : COLORS.locator2;
+    g.add(rod(base, l.center, 0.35 * d.radius, color, { what: 'locator', index: i, text }));
+    g.add(sphere(l.center, d.radius, color, { what: 'locator', index: i, text }));
   });
   f.contacts.forEach((c, i) => g.add(sphere(c, 0.3 * d.radius, COLORS.contact, { what: 'contact', index: i, text: `contact ${i} at [${c.map((x) => x.toPrecision(4)).join(', ')}]` })));
   return g;
