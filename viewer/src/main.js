@@ -45,11 +45,23 @@ function setRows(table, rows) {
   );
 }
 
+/** Stands in for the 3D view where the browser has no WebGL. */
+const NO_3D = { show() {}, fit() {}, render() {}, screenOf: () => [0, 0] };
+
 function view3d() {
   if (!app.view3d) {
-    app.view3d = new View3D($('view3d'), (info) => {
-      $('picked').textContent = info ? info.text : 'nothing here (click the part, a plate, a locator or a pin)';
-    });
+    try {
+      app.view3d = new View3D($('view3d'), (info) => {
+        $('picked').textContent = info ? info.text : 'nothing here (click the part, a plate, a locator or a pin)';
+      });
+    } catch (err) {
+      console.warn(`ics viewer: no 3D view: ${err.message}`);
+      const p = document.createElement('p');
+      p.className = 'error';
+      p.textContent = 'This browser cannot draw 3D (WebGL is unavailable); the numbers, lists, ICS slices and robot plans still work.';
+      $('view3d').append(p);
+      app.view3d = NO_3D;
+    }
   }
   return app.view3d;
 }
@@ -126,7 +138,9 @@ function draw3dItem(fit) {
   }
   if (it.ics) {
     drawIcs($('ics2d'), it, m.device, app.icsSlice);
-    $('ics-label').textContent = `θ = ${it.ics.slices[app.icsSlice].theta.toFixed(4)} rad (range ${it.ics.thetaRange.map((x) => x.toFixed(4)).join(' … ')}), δ* = ${it.ics.deltaStar.toPrecision(6)}`;
+    const [a, b] = it.ics.thetaRange;
+    const single = b - a < 1e-9 ? ' — δ* = δ₀: the region is the immobilizing configuration alone' : '';
+    $('ics-label').textContent = `θ = ${it.ics.slices[app.icsSlice].theta.toFixed(4)} rad (range ${a.toFixed(4)} … ${b.toFixed(4)}), δ* = ${it.ics.deltaStar.toPrecision(6)}${single}`;
   }
 }
 

@@ -403,3 +403,69 @@ fn refuses_to_replace_a_folder_it_did_not_write() {
     assert!(d.join("ics-view/index.html").is_file() && d.join("ics-view/.ics-output").is_file());
     std::fs::remove_dir_all(&d).ok();
 }
+
+#[test]
+fn obstacles_go_only_to_the_plans_that_avoided_them() {
+    let d = scratch("obstacles");
+    let obstacles = repo().join("data/parts/obstacles.json");
+    let obstacles = obstacles.to_str().unwrap();
+    let base = [
+        "robots",
+        "plan",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+    ];
+    let free = [&base[..], &["--goal", "300,100,1", "--json"]].concat();
+    let around = [
+        &base[..],
+        &["--goal", "650,120,1", "--obstacles", obstacles, "--json"],
+    ]
+    .concat();
+    result(&d, "free.json", &free);
+    result(&d, "around.json", &around);
+    let o = ics(
+        &[
+            "view",
+            "free.json",
+            "around.json",
+            "--obstacles",
+            obstacles,
+            "--out",
+            "v",
+        ],
+        &d,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let e = entries(&d.join("v"));
+    assert!(e[0]["extra"].get("obstacles").is_none());
+    assert_eq!(e[1]["extra"]["obstacles"].as_array().unwrap().len(), 2);
+    // Without --obstacles: a note, and the plan is drawn without them.
+    let o = ics(&["view", "around.json", "--out", "v"], &d);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("pass --obstacles FILE"));
+    // A file with another number of obstacles is refused.
+    std::fs::write(
+        d.join("one.json"),
+        r#"{"obstacles": [{"vertices": [[0, 0], [1, 0], [0, 1]]}]}"#,
+    )
+    .unwrap();
+    let o = ics(
+        &[
+            "view",
+            "around.json",
+            "--obstacles",
+            "one.json",
+            "--out",
+            "w",
+        ],
+        &d,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr)
+        .contains("around.json: the plan avoided 2 obstacles but --obstacles gives 1"));
+    assert!(!d.join("w").exists());
+    std::fs::remove_dir_all(&d).ok();
+}

@@ -221,6 +221,15 @@ pub struct RobotPlanIn {
     pub roles: Vec<RoleIn>,
     /// The steps.
     pub steps: Vec<RobotStepIn>,
+    /// Counts (`obstacles`: how many obstacles the plan avoided).
+    pub counts: Option<PlanCountsIn>,
+}
+
+/// The counts of `ics robots plan`.
+#[derive(Deserialize, Debug)]
+pub struct PlanCountsIn {
+    /// Obstacles the plan avoided.
+    pub obstacles: Option<usize>,
 }
 
 /// Grasp execution of `ics robots grasp`.

@@ -139,7 +139,7 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
             check_steps(source, r.steps.iter())?;
             extra.capture_triangles =
                 Some(extra::plan_capture_triangles(&r).map_err(|e| bad(source, e))?);
-            extra.obstacles = opts.obstacles.clone();
+            extra.obstacles = plan_obstacles(source, &r, opts)?;
         }
         Kind::RobotsGrasp => {
             let r: RobotGraspIn = typed(source, &result, kind)?;
@@ -152,6 +152,33 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
         result,
         extra,
     })
+}
+
+/// The obstacles drawn with a plan: those given, when the plan avoided
+/// that many (a plan without obstacles gets none).
+fn plan_obstacles(
+    source: &str,
+    r: &RobotPlanIn,
+    opts: &Options,
+) -> anyhow::Result<Option<Vec<Vec<[f64; 2]>>>> {
+    let avoided = r.counts.as_ref().and_then(|c| c.obstacles).unwrap_or(0);
+    match &opts.obstacles {
+        _ if avoided == 0 => Ok(None),
+        Some(o) if o.len() == avoided => Ok(Some(o.clone())),
+        Some(o) => Err(bad(
+            source,
+            format!(
+                "the plan avoided {avoided} obstacles but --obstacles gives {}",
+                o.len()
+            ),
+        )),
+        None => {
+            if !opts.quiet {
+                eprintln!("note: {source}: the plan avoided {avoided} obstacles; pass --obstacles FILE to draw them");
+            }
+            Ok(None)
+        }
+    }
 }
 
 fn check_steps<'a>(
