@@ -83,10 +83,21 @@ fn bad(source: &str, msg: impl std::fmt::Display) -> anyhow::Error {
 }
 
 fn typed<'a, T: Deserialize<'a>>(source: &str, v: &'a Value, kind: Kind) -> anyhow::Result<T> {
-    T::deserialize(v).map_err(|e| {
+    // The error names the field that is missing or wrong (e.g. `grasps[3].pose`).
+    serde_path_to_error::deserialize(v).map_err(|e| {
+        let at = e.path().to_string();
+        let at = if at == "." {
+            String::new()
+        } else {
+            format!("{at}: ")
+        };
         bad(
             source,
-            format!("not a valid `ics {} --json` result: {e}", kind.command()),
+            format!(
+                "not a valid `ics {} --json` result: {at}{}",
+                kind.command(),
+                e.inner()
+            ),
         )
     })
 }
@@ -260,7 +271,11 @@ mod tests {
             (b"{\"name\": \"x\"}", "not a result the viewer knows"),
             (
                 b"{\"part\": {}, \"gripper\": {}, \"grasps\": [{}]}",
-                "not a valid `ics grasp --json` result",
+                "not a valid `ics grasp --json` result: part: missing field `vertices`",
+            ),
+            (
+                br#"{"part": {"vertices": [], "faces": []}, "gripper": {"grid": 5, "pitch": 1, "heights": 10, "height_step": 1, "pin_radius": null}, "grasps": []}"#,
+                "gripper.pin_radius: invalid type: null, expected f64",
             ),
         ] {
             let e = prepare("in.json", bytes, &o).unwrap_err();
