@@ -200,6 +200,11 @@ try {
   await shot('#view2d', 'robots-plan-step3.png');
   await setRange('#slider', rmax);
   await shot('#view2d', 'robots-plan-end.png');
+  // Replaying every step ends where the planner says the robots end.
+  const end = JSON.parse(await page.locator('#view2d').getAttribute('data-robots'));
+  const final = await page.evaluate(() => window.ICS_DATA[3].result.robots_final);
+  const err = Math.max(...end.flatMap((p, i) => p.map((x, j) => Math.abs(x - final[i][j]))));
+  check('robots plan: the last step puts the robots at robots_final', err < 1e-4, `max error ${err.toExponential(2)}`);
 
   // 4: robot grasp execution.
   check('result 4 is a robot grasp', (await open(4)) === 'robots grasp');
