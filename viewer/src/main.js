@@ -291,8 +291,9 @@ function init() {
   window.addEventListener('resize', () => {
     if (app.model && (app.model.kind === 'robots plan' || app.model.kind === 'robots grasp')) drawPlanAt(app.t);
   });
+  // Which result to show first: ?result=K, or the page's data-result.
   const params = new URLSearchParams(location.search);
-  const want = Number(params.get('result') ?? 0);
+  const want = Number(params.get('result') ?? document.body.dataset.result ?? 0);
   const start = Number.isInteger(want) && want >= 0 && want < app.models.length ? want : 0;
   sel.value = String(start);
   selectModel(start);

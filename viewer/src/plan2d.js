@@ -142,5 +142,8 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
   ctx.font = '12px sans-serif';
   ctx.textAlign = 'left';
   ctx.textBaseline = 'top';
-  ctx.fillText(state.immobilized ? 'immobilized: pose guaranteed' : 'caged: the polygon is somewhere in its ICS (dashed: last guaranteed pose)', 8, 8);
+  let caption = 'caged: the polygon is somewhere in its ICS (dashed: last guaranteed pose)';
+  if (state.immobilized) caption = 'immobilized: pose guaranteed';
+  else if (state.poseIndex === -1 && plan.startNote) caption = plan.startNote;
+  ctx.fillText(caption, 8, 8);
 }

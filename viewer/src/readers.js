@@ -325,8 +325,10 @@ export function readRobotGrasp(result) {
     captureTriangles: [{ robot: 0, triangle: tri.map(inv) }],
     obstacles: [],
     roles: [],
+    // Before the push the polygon is anywhere in its ICS; `pose` is where it
+    // was analyzed (and where the robots' placement is given from).
+    startNote: 'caged: the polygon is somewhere in its ICS (dashed: the pose the grasp was analyzed at)',
     grasp: {
-      robots: points(Array.isArray(result.robots) ? result.robots : need(result, 'robots_immobilizing', 'result'), 2, 'robots'),
       weights: weights(result.equilibrium_weights ?? [], 'equilibrium_weights'),
       deltaStar: num(need(result, 'delta_star', 'result'), 'delta_star'),
       captureDelta: result.capture_delta ?? null,

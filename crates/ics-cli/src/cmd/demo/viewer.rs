@@ -52,10 +52,18 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         };
         entries.push(viewer::prepare(rel, &r.read(rel)?, &opts)?);
         items.push_str(&format!(
-            "<li><a href=\"viewer/index.html?result={k}\">{what}</a> (<a href=\"{rel}\">{rel}</a>)</li>\n"
+            "<li><a href=\"viewer/result-{k}.html\">{what}</a> (<a href=\"{rel}\">{rel}</a>)</li>\n"
         ));
     }
     for (rel, text) in viewer::files(&entries)? {
+        if rel == "index.html" {
+            // One page per result, opening on it (links with ?result=K
+            // would not name files).
+            for k in 0..entries.len() {
+                let page = text.replacen("<body>", &format!("<body data-result=\"{k}\">"), 1);
+                r.write(&format!("viewer/result-{k}.html"), &page)?;
+            }
+        }
         r.write(&format!("viewer/{rel}"), &text)?;
     }
     let html = format!(
