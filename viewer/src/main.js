@@ -303,6 +303,11 @@ function init() {
       sel.value = String(i);
       selectModel(i);
     },
+    // Show a plan at time t (step k runs from k to k + 1), as playing does.
+    seek: (t) => {
+      play(false);
+      drawPlanAt(t);
+    },
     state: () => ({ kind: app.model.kind, item: app.item, t: app.t, playing: app.playing, icsSlice: app.icsSlice }),
     // Where the picked fixture's or grasp's part is drawn (for tests).
     screenOfPart: () => {
