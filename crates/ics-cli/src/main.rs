@@ -15,6 +15,7 @@ mod progress;
 mod report;
 mod schema;
 mod text;
+mod viewer;
 
 use clap::{Parser, Subcommand};
 
@@ -57,6 +58,8 @@ enum Command {
     Demo(cmd::demo::DemoArgs),
     /// Print or write the JSON Schemas of the commands' output (docs/schema/)
     Schema(cmd::schema::SchemaArgs),
+    /// Write the interactive offline viewer (3D, animated plans, ICS slices) for --json results
+    View(cmd::view::ViewArgs),
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
@@ -73,6 +76,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Bench(c) => cmd::bench::run(c),
         Command::Demo(a) => cmd::demo::run(a),
         Command::Schema(a) => cmd::schema::run(a),
+        Command::View(a) => cmd::view::run(a),
     }
 }
 

@@ -35,6 +35,10 @@ impl Report {
     pub fn write(&self, rel: &str, contents: &str) -> anyhow::Result<()> {
         self.dir.write(rel, contents)
     }
+    /// Read back a file written earlier in this run.
+    pub fn read(&self, rel: &str) -> anyhow::Result<Vec<u8>> {
+        self.dir.read(rel)
+    }
     /// Write a hand-built JSON value (legacy; prefer [`Report::write_doc`]).
     pub fn write_json(&self, rel: &str, v: &Value) -> anyhow::Result<()> {
         self.write(rel, &(crate::json::pretty(v) + "\n"))

@@ -18,5 +18,6 @@ pub mod part;
 pub mod robots;
 pub mod schema;
 pub mod simulate;
+pub mod view;
 
 pub use crate::opts::parse_reals;

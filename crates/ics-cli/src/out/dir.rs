@@ -120,6 +120,12 @@ impl OutDir {
             .with_context(|| format!("cannot write {}/{rel}", self.target.display()))
     }
 
+    /// Read back a file written earlier into this folder (before `commit`).
+    pub fn read(&self, rel: &str) -> anyhow::Result<Vec<u8>> {
+        std::fs::read(self.staging.join(rel))
+            .with_context(|| format!("cannot read {}/{rel}", self.target.display()))
+    }
+
     /// Write a result as pretty JSON (the documented document shape).
     pub fn write_json<T: serde::Serialize>(
         &self,

@@ -11,6 +11,7 @@ mod parts;
 mod robots;
 mod robots_ch6;
 mod simulate;
+mod viewer;
 
 use crate::report::Report;
 use clap::Args;
@@ -31,7 +32,7 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 10] = [
+    let sections: [(&str, SectionFn); 11] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
@@ -42,6 +43,7 @@ pub fn run(a: DemoArgs) -> anyhow::Result<()> {
         ("friction", friction::section),
         ("capture discs and navigation", robots_ch6::section),
         ("physics checks", simulate::section),
+        ("viewer", viewer::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();
