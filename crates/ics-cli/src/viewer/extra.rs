@@ -360,7 +360,11 @@ mod tests {
         let goal = Pose2::new(200.0, 50.0, 1.0);
         let p =
             ics_robots::plan(&tri, 31.0, start, goal, &ics_robots::PlanOptions::default()).unwrap();
-        let v = crate::cmd::robots::plan_json(&name, &p, 0, 0.0);
+        let v = ics_core::output::to_value(&ics_core::output::Document::new(
+            "robots plan",
+            &ics_robots::report::PlanReport::new(&name, &p, 0, 0.0),
+        ))
+        .unwrap();
         let r: RobotPlanIn = serde_json::from_value(v).unwrap();
         let caps = plan_capture_triangles(&r).unwrap();
         assert_eq!(
