@@ -1,7 +1,8 @@
-//! Helpers for the documented JSON output (docs/json.md).
+//! Legacy helpers for the hand-built JSON still used by `ics fixture` and
+//! `ics manipulate` until they print typed reports (issue 10); new code
+//! prints typed results through [`crate::out`].
 
-use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
-use ics_core::math::{Matrix3, Point2, Point3, Real, Vector2, Vector3};
+use ics_core::math::{Matrix3, Point3, Real, Vector3};
 use serde_json::{json, Value};
 
 /// Round for output: 12 significant digits, so that the JSON is stable and
@@ -23,14 +24,6 @@ pub fn num(x: Real) -> Value {
     json!(r)
 }
 
-/// `[x, y]`
-pub fn p2(p: &Point2) -> Value {
-    json!([num(p.x), num(p.y)])
-}
-/// `[x, y]`
-pub fn v2(v: &Vector2) -> Value {
-    json!([num(v.x), num(v.y)])
-}
 /// `[x, y, z]`
 pub fn p3(p: &Point3) -> Value {
     json!([num(p.x), num(p.y), num(p.z)])
@@ -46,29 +39,6 @@ pub fn m3(m: &Matrix3) -> Value {
         [num(m[(1, 0)]), num(m[(1, 1)]), num(m[(1, 2)])],
         [num(m[(2, 0)]), num(m[(2, 1)]), num(m[(2, 2)])]
     ])
-}
-
-/// The part object `{"name","kind","vertices","faces","normals"}`.
-pub fn polyhedron(name: &str, s: &ConvexPolyhedron) -> Value {
-    json!({
-        "name": name,
-        "kind": "polyhedron",
-        "vertices": s.vertices().iter().map(p3).collect::<Vec<_>>(),
-        "faces": s.faces(),
-        "normals": s.normals().iter().map(v3).collect::<Vec<_>>(),
-    })
-}
-
-/// The part object for a polygon; its "faces" are its edges `[k, k+1]`.
-pub fn polygon(name: &str, p: &ConvexPolygon) -> Value {
-    let n = p.len();
-    json!({
-        "name": name,
-        "kind": "polygon",
-        "vertices": p.vertices().iter().map(p2).collect::<Vec<_>>(),
-        "faces": (0..n).map(|k| [k, (k + 1) % n]).collect::<Vec<_>>(),
-        "normals": (0..n).map(|k| v2(&p.edge_normal(k))).collect::<Vec<_>>(),
-    })
 }
 
 /// Pretty JSON with arrays of scalars kept on one line (vertices, cells,

@@ -12,7 +12,7 @@ pub fn all() -> Vec<(&'static str, Schema)> {
     let mut v = vec![
         (
             "part-show",
-            schema_for!(Document<'static, crate::cmd::part::PartShow>),
+            schema_for!(Document<'static, ics_core::report::PartShow>),
         ),
         (
             "part-list",

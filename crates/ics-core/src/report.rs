@@ -67,3 +67,10 @@ impl PartReport {
         }
     }
 }
+
+/// The result of `ics part show --json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct PartShow {
+    /// The part as loaded (coplanar triangles merged into faces).
+    pub part: PartReport,
+}

@@ -3,7 +3,7 @@
 use crate::outln;
 use crate::text::printable;
 use clap::{Args, Subcommand};
-use ics_core::report::PartReport;
+use ics_core::report::{PartReport, PartShow};
 use ics_io::{library, Part};
 use serde::Serialize;
 
@@ -121,13 +121,6 @@ fn list(a: ListArgs) -> anyhow::Result<()> {
         }
     }
     Ok(())
-}
-
-/// The result of `ics part show --json`.
-#[derive(Serialize, schemars::JsonSchema)]
-pub struct PartShow {
-    /// The part as loaded (coplanar triangles merged into faces).
-    pub part: PartReport,
 }
 
 /// One built-in part.

@@ -1,13 +1,11 @@
 //! Demo section: scan conversion (§3.4.4) and the numerical solvers.
 
-use crate::json::num;
 use crate::report::{figure, table, Report, Section};
 use ics_core::homotopy::{solve_total_degree, HomotopyOptions, PolySystem, Polynomial};
 use ics_core::lattice::*;
 use ics_core::math::{Point2, Point3};
 use ics_core::roots::TrigQuadratic;
 use ics_viz::{Bounds, Style, Svg};
-use serde_json::json;
 use std::time::Instant;
 
 pub fn section(r: &mut Report) -> anyhow::Result<()> {
@@ -55,11 +53,32 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let n3 = brute_force_shells3(&shells3, &Lattice3::unit(), &b3).len();
     let t_brute = t0.elapsed().as_secs_f64();
-    let scan_json = json!({
-        "shells2": {"found": st.found, "rows": st.rows, "tested": st.tested, "brute_force_found": brute.len(), "box_points": bounds.volume()},
-        "shells3": {"found": s3.found, "planes": s3.planes, "rows": s3.rows, "tested": s3.tested, "brute_force_found": n3, "box_points": b3.volume(), "scan_seconds": num(t_scan), "brute_force_seconds": num(t_brute)},
-    });
-    r.write_json("core/scan-conversion.json", &scan_json)?;
+    let scan = ScanDemo {
+        shells2: ScanCounts {
+            found: st.found as u64,
+            rows: st.rows as u64,
+            planes: None,
+            tested: st.tested as u64,
+            brute_force_found: brute.len() as u64,
+            box_points: bounds.volume() as u64,
+            scan_seconds: None,
+            brute_force_seconds: None,
+        },
+        shells3: ScanCounts {
+            found: s3.found as u64,
+            rows: s3.rows as u64,
+            planes: Some(s3.planes as u64),
+            tested: s3.tested as u64,
+            brute_force_found: n3 as u64,
+            box_points: b3.volume() as u64,
+            scan_seconds: Some(t_scan),
+            brute_force_seconds: Some(t_brute),
+        },
+    };
+    r.write(
+        "core/scan-conversion.json",
+        &(ics_core::output::to_string_pretty(&scan)? + "\n"),
+    )?;
 
     // Homotopy continuation on a hand-made system with real and complex roots.
     let mut f = Polynomial::new(2);
@@ -69,20 +88,22 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
     g.add_real(1.0, &[0, 2]);
     g.add_real(-1.0, &[1, 0]);
     let res = solve_total_degree(&PolySystem::new(vec![f, g]), &HomotopyOptions::default());
-    let sols: Vec<_> = res
-        .solutions
-        .iter()
-        .map(|s| {
-            json!({
-                "x": s.x.iter().map(|c| json!([num(c.re), num(c.im)])).collect::<Vec<_>>(),
-                "real": s.is_real,
-                "residual": num(s.residual),
+    let demo = HomotopyDemo {
+        system: ["x^2 - 1", "y^2 - x"],
+        paths: res.paths as u64,
+        solutions: res
+            .solutions
+            .iter()
+            .map(|s| HomotopySolution {
+                x: s.x.iter().map(|c| [c.re, c.im]).collect(),
+                real: s.is_real,
+                residual: s.residual,
             })
-        })
-        .collect();
-    r.write_json(
+            .collect(),
+    };
+    r.write(
         "core/homotopy.json",
-        &json!({"system": ["x^2 - 1", "y^2 - x"], "paths": res.paths, "solutions": sols}),
+        &(ics_core::output::to_string_pretty(&demo)? + "\n"),
     )?;
     let mut hrows = Vec::new();
     for s in &res.solutions {
@@ -135,4 +156,43 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         html,
     });
     Ok(())
+}
+
+/// Scan-conversion counts against brute force (core/scan-conversion.json).
+#[derive(serde::Serialize)]
+struct ScanCounts {
+    found: u64,
+    rows: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    planes: Option<u64>,
+    tested: u64,
+    brute_force_found: u64,
+    box_points: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scan_seconds: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    brute_force_seconds: Option<f64>,
+}
+
+/// core/scan-conversion.json.
+#[derive(serde::Serialize)]
+struct ScanDemo {
+    shells2: ScanCounts,
+    shells3: ScanCounts,
+}
+
+/// One homotopy solution: `[re, im]` per unknown.
+#[derive(serde::Serialize)]
+struct HomotopySolution {
+    x: Vec<[f64; 2]>,
+    real: bool,
+    residual: f64,
+}
+
+/// core/homotopy.json.
+#[derive(serde::Serialize)]
+struct HomotopyDemo {
+    system: [&'static str; 2],
+    paths: u64,
+    solutions: Vec<HomotopySolution>,
 }

@@ -1,13 +1,11 @@
 //! Demo section: mobility theory of chapter 2 and §3.3.
 
-use crate::json::{m3, num};
 use crate::report::{figure, table, Report, Section};
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{Point3, Real, Vector3};
 use ics_core::mobility::*;
 use ics_core::{shapes, Tolerances};
 use ics_viz::{Bounds, SolidView, Style, Svg, PALETTE};
-use serde_json::json;
 
 fn planar_case(
     r: &Report,
@@ -25,7 +23,7 @@ fn planar_case(
         let center = c.point - c.normal * rr;
         svg.circle(center, rr, &Style::filled("#333", "#000", 1.0));
     }
-    let (verdict, detail, j) = match &m {
+    let (verdict, detail) = match &m {
         Mobility2::SecondOrderImmobile { weights, margin } => {
             let st = stability2(contacts, weights, 1e-12);
             (
@@ -34,14 +32,9 @@ fn planar_case(
                     "margin {margin:.4}; stiffness test: {}",
                     if st.is_stable() { "stable" } else { "unstable" }
                 ),
-                json!({"mobility": "SecondOrderImmobile", "weights": weights.iter().map(|w| num(*w)).collect::<Vec<_>>(), "margin": num(*margin), "stable": st.is_stable()}),
             )
         }
-        Mobility2::FormClosure { weights } => (
-            "form closure",
-            String::new(),
-            json!({"mobility": "FormClosure", "weights": weights.iter().map(|w| num(*w)).collect::<Vec<_>>()}),
-        ),
+        Mobility2::FormClosure { .. } => ("form closure", String::new()),
         Mobility2::Mobile {
             escape_twist,
             order,
@@ -57,18 +50,17 @@ fn planar_case(
                     "escape twist ({:.3}, {:.3}, {:.3}), {order:?} order",
                     escape_twist.0.x, escape_twist.0.y, escape_twist.0.z
                 ),
-                json!({"mobility": "Mobile", "escape_twist": escape_twist.0.iter().map(|x| num(*x)).collect::<Vec<_>>(), "order": format!("{order:?}")}),
             )
         }
-        Mobility2::Indeterminate { reason } => (
-            "indeterminate",
-            reason.clone(),
-            json!({"mobility": "Indeterminate", "reason": reason}),
-        ),
+        Mobility2::Indeterminate { reason } => ("indeterminate", reason.clone()),
     };
     let file = format!("mobility/{name}.svg");
     r.write(&file, &svg.render())?;
-    r.write_json(&format!("mobility/{name}.json"), &j)?;
+    r.write_doc(
+        &format!("mobility/{name}.json"),
+        "mobility",
+        &MobilityReport::planar(name, contacts, &m),
+    )?;
     Ok((
         figure(&file, &format!("{name}: {verdict}")),
         vec![name.to_string(), verdict.into(), detail],
@@ -149,11 +141,9 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         "mobility/tetrahedron-centroids.svg",
         "regular tetrahedron with four spherical fingers at its face centroids",
     ));
-    let (verdict, detail, j) = match &m {
+    let (verdict, detail) = match &m {
         Mobility3::SecondOrderImmobile {
-            weights,
-            curvature,
-            margin,
+            weights, curvature, ..
         } => {
             let st = stability3(&contacts, weights, 1e-12);
             (
@@ -164,16 +154,15 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                     -(2.0 / 3.0) * (2.0 / (2.0 * 6f64.sqrt()) + 0.15),
                     if st.is_stable() { "stable" } else { "unstable" }
                 ),
-                json!({"mobility": "SecondOrderImmobile", "weights": weights.iter().map(|w| num(*w)).collect::<Vec<_>>(), "curvature": m3(curvature), "margin": num(*margin), "stable": st.is_stable()}),
             )
         }
-        other => (
-            "unexpected",
-            format!("{other:?}"),
-            json!({"mobility": format!("{other:?}")}),
-        ),
+        other => ("unexpected", format!("{other:?}")),
     };
-    r.write_json("mobility/tetrahedron-centroids.json", &j)?;
+    r.write_doc(
+        "mobility/tetrahedron-centroids.json",
+        "mobility",
+        &MobilityReport::spatial("tetrahedron-centroids", &contacts, &m),
+    )?;
     rows.push(vec!["tetrahedron-centroids".into(), verdict.into(), detail]);
     // Agreement of the two tests on random fixtures.
     let (agree, total) = random_agreement(500);

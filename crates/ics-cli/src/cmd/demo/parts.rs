@@ -1,8 +1,8 @@
 //! Demo section: the built-in parts.
 
-use crate::json;
 use crate::report::{figure, table, Report, Section};
 use ics_core::math::{Point2, Vector3};
+use ics_core::report::{PartReport, PartShow};
 use ics_io::{library, Part};
 use ics_viz::{Bounds, SolidView, Style, Svg, PALETTE};
 
@@ -45,7 +45,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                         solid.volume()
                     ),
                 ]);
-                (json::polyhedron(name, solid), figs)
+                (PartReport::polyhedron(name, solid), figs)
             }
             Part::Polygon { name, polygon } => {
                 let mut svg = Svg::new(
@@ -70,10 +70,14 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                     b.description.into(),
                     format!("{} vertices, area {:.2}", polygon.len(), polygon.area()),
                 ]);
-                (json::polygon(name, polygon), figure(&file, name))
+                (PartReport::polygon(name, polygon), figure(&file, name))
             }
         };
-        r.write_json(&format!("parts/{}.json", part.name()), &v)?;
+        r.write_doc(
+            &format!("parts/{}.json", part.name()),
+            "part show",
+            &PartShow { part: v },
+        )?;
         html.push_str(&format!(
             "<h3>{}</h3>{figs}<p><a href=\"parts/{}.json\">{}.json</a></p>\n",
             part.name(),

@@ -11,12 +11,6 @@ use ics_sim::robot_plan::RobotPlanInput;
 use ics_sim::run::{run, Loaded};
 use ics_sim::SimOptions;
 
-fn json(r: &SimReport) -> anyhow::Result<serde_json::Value> {
-    Ok(ics_core::output::to_value(
-        &ics_core::output::Document::new("simulate", r),
-    )?)
-}
-
 fn summary(name: &str, r: &SimReport) -> Vec<String> {
     vec![
         name.to_string(),
@@ -48,7 +42,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         ..Default::default()
     };
     let g = run(Kind::Grasp, &l, &o, &quiet);
-    r.write_json("simulate/gripper.json", &json(&g)?)?;
+    r.write_doc("simulate/gripper.json", "simulate", &g)?;
     rows.push(summary("gripper closings, tetrahedron", &g));
     let runs: Vec<&[TracePoint]> = g
         .traces
@@ -98,7 +92,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         },
         &quiet,
     );
-    r.write_json("simulate/in-hand.json", &json(&h)?)?;
+    r.write_doc("simulate/in-hand.json", "simulate", &h)?;
     rows.push(summary(
         &format!("in-hand plan, {} steps", path.len() - 1),
         &h,
@@ -124,7 +118,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         },
         &quiet,
     );
-    r.write_json("simulate/robots.json", &json(&rp)?)?;
+    r.write_doc("simulate/robots.json", "simulate", &rp)?;
     rows.push(summary(
         &format!(
             "robots plan, {} steps (1 nominal + 3 perturbed)",
@@ -158,7 +152,7 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         },
         &quiet,
     );
-    r.write_json("simulate/push-friction.json", &json(&f)?)?;
+    r.write_doc("simulate/push-friction.json", "simulate", &f)?;
     let mut jam = String::new();
     if let Some(t) = &f.jam_table {
         let range = t
