@@ -21,6 +21,7 @@
 
 mod cases;
 mod error;
+pub mod fuzzing;
 mod json;
 pub mod library;
 pub mod limits;
@@ -176,25 +177,46 @@ pub fn load_part_file(path: &Path) -> Result<Part, IoError> {
         return Err(IoError::UnknownFormat { path: shown, ext });
     }
     let bytes = read_file(path)?;
-    if bytes.iter().all(|b| b.is_ascii_whitespace()) {
-        return Err(IoError::Empty { path: shown });
-    }
     let name = path
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("part")
         .to_string();
-    match ext.as_str() {
+    parse_part(&bytes, &ext, &shown, name)
+}
+
+/// Parse part file contents in the format named by `ext` (`off`, `obj`,
+/// `stl` or `json`); `shown` names the source in errors and `name` is the
+/// part's default name. Never panics on any input (fuzzed, see `fuzz/`).
+///
+/// ```
+/// let off = b"OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n";
+/// let p = ics_io::parse_part(off, "off", "inline.off", "tet".into()).unwrap();
+/// assert_eq!(p.as_polyhedron().unwrap().face_count(), 4);
+/// assert!(ics_io::parse_part(b"OFF\n1 1 0\n", "off", "bad.off", "x".into()).is_err());
+/// ```
+pub fn parse_part(bytes: &[u8], ext: &str, shown: &str, name: String) -> Result<Part, IoError> {
+    let shown = shown.to_string();
+    if !matches!(ext, "off" | "obj" | "stl" | "json") {
+        return Err(IoError::UnknownFormat {
+            path: shown,
+            ext: ext.to_string(),
+        });
+    }
+    if bytes.iter().all(|b| b.is_ascii_whitespace()) {
+        return Err(IoError::Empty { path: shown });
+    }
+    match ext {
         "off" => {
-            let (v, f) = off::parse(&bytes, &shown)?;
+            let (v, f) = off::parse(bytes, &shown)?;
             polyhedron_from_mesh(&shown, name, &v, &f, &Tolerances::default())
         }
         "obj" => {
-            let (v, f) = obj::parse(&bytes, &shown)?;
+            let (v, f) = obj::parse(bytes, &shown)?;
             polyhedron_from_mesh(&shown, name, &v, &f, &Tolerances::default())
         }
         "stl" => {
-            let (v, f) = stl::parse(&bytes, &shown)?;
+            let (v, f) = stl::parse(bytes, &shown)?;
             // STL stores single-precision floats: allow for their rounding.
             let tol = Tolerances {
                 length: 1e-6,
@@ -202,7 +224,7 @@ pub fn load_part_file(path: &Path) -> Result<Part, IoError> {
             };
             polyhedron_from_mesh(&shown, name, &v, &f, &tol)
         }
-        _ => json::parse_part(&bytes, &shown, name),
+        _ => json::parse_part(bytes, &shown, name),
     }
 }
 
