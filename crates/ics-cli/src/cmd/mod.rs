@@ -6,6 +6,8 @@ pub mod bench_grasp;
 pub mod bench_jamming;
 pub mod bench_load;
 pub mod bench_output;
+pub mod bench_robots;
+pub mod bench_simulate;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
@@ -15,5 +17,7 @@ pub mod mobility;
 pub mod part;
 pub mod robots;
 pub mod schema;
+pub mod simulate;
+pub mod view;
 
 pub use crate::opts::parse_reals;
