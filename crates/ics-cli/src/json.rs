@@ -2,7 +2,7 @@
 //! `ics manipulate` until they print typed reports (issue 10); new code
 //! prints typed results through [`crate::out`].
 
-use ics_core::math::{Matrix3, Point3, Real, Vector3};
+use ics_core::math::{Matrix3, Real, Vector3};
 use serde_json::{json, Value};
 
 /// Round for output: 12 significant digits, so that the JSON is stable and
@@ -24,10 +24,6 @@ pub fn num(x: Real) -> Value {
     json!(r)
 }
 
-/// `[x, y, z]`
-pub fn p3(p: &Point3) -> Value {
-    json!([num(p.x), num(p.y), num(p.z)])
-}
 /// `[x, y, z]`
 pub fn v3(v: &Vector3) -> Value {
     json!([num(v.x), num(v.y), num(v.z)])
