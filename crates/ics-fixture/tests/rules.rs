@@ -33,7 +33,12 @@ fn random_part(seed: u64) -> Option<ConvexPolyhedron> {
     (part.face_count() >= 5 && part.face_count() <= 7).then_some(part)
 }
 
-fn run(part: &ConvexPolyhedron, p: &FixtureParams, pruning: Pruning, reductions: bool) -> Vec<Fixture> {
+fn run(
+    part: &ConvexPolyhedron,
+    p: &FixtureParams,
+    pruning: Pruning,
+    reductions: bool,
+) -> Vec<Fixture> {
     let opts = SearchOptions {
         types: TypeSelection::Both,
         pruning,
@@ -46,7 +51,16 @@ fn run(part: &ConvexPolyhedron, p: &FixtureParams, pruning: Pruning, reductions:
     };
     let planned = plan(part, p, &opts, &r).unwrap();
     let mut out = Vec::new();
-    execute(part, p, &opts, &r, &planned, &mut |f| out.push(f), &|_, _| {}).unwrap();
+    execute(
+        part,
+        p,
+        &opts,
+        &r,
+        &planned,
+        &mut |f| out.push(f),
+        &|_, _| {},
+    )
+    .unwrap();
     out
 }
 

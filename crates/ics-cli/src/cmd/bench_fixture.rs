@@ -2,6 +2,7 @@
 //! `ics bench pose` (the eigen pose solver against homotopy continuation
 //! and PHCpack).
 
+use crate::outln;
 use clap::Args;
 use ics_core::geometry::ConvexPolyhedron;
 use ics_core::homotopy::HomotopyOptions;
@@ -197,17 +198,17 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
     };
     let (_, part) = ics_io::load_polyhedron("tetrahedron")?;
     let part = part.scaled(a.scale);
-    println!(
+    outln!(
         "ics bench fixture: built-in tetrahedron (edge {:.3}), H = {}, pitch 1, height step 1, locator radius 0.25, {} threads",
         4.0 * a.scale,
         a.heights,
         threads()
-    );
-    println!();
-    println!("Table 3.1 (candidates per pruning mode):");
-    println!();
-    println!("| K | type | N | S | P+S | P+S and the exact rules | count time (s) |");
-    println!("|---|---|---|---|---|---|---|");
+    )?;
+    outln!()?;
+    outln!("Table 3.1 (candidates per pruning mode):")?;
+    outln!()?;
+    outln!("| K | type | N | S | P+S | P+S and the exact rules | count time (s) |")?;
+    outln!("|---|---|---|---|---|---|---|")?;
     let grids: Vec<usize> = (3..=a.max_grid).collect();
     let opt = |v: Option<u64>| v.map(|x| x.to_string()).unwrap_or_else(|| "-".into());
     for &k in &grids {
@@ -220,7 +221,7 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                 solve: false,
             };
             let c = enumerate_fixtures(&part, &p, &opts, &mut |_| {}, &|_, _| {})?;
-            println!(
+            outln!(
                 "| {k} | {} | {} | {} | {} | {} | {:.2} |",
                 t.name(),
                 c.candidates_none,
@@ -228,19 +229,19 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                 opt(c.candidates_full),
                 c.candidates,
                 s.elapsed().as_secs_f64()
-            );
+            )?;
         }
     }
-    println!();
-    println!("Thesis Table 3.1 (type II, tetrahedron of unstated size): K=3 6,377,292 / 267,868 / 223,224; K=4 63,700,992 / 4,429,772 / 3,601,440; K=5 379,687,500 / 20,720,018 / 17,709,408; K=6 1,632,586,752 / 297,104,432 / 237,683,544.");
+    outln!()?;
+    outln!("Thesis Table 3.1 (type II, tetrahedron of unstated size): K=3 6,377,292 / 267,868 / 223,224; K=4 63,700,992 / 4,429,772 / 3,601,440; K=5 379,687,500 / 20,720,018 / 17,709,408; K=6 1,632,586,752 / 297,104,432 / 237,683,544.")?;
     if a.counts_only {
         return Ok(());
     }
-    println!();
-    println!("Complete enumerations of the tetrahedron (P+S, both types), the thesis's algorithm (every P+S candidate solved) against the exact rules and the symmetry reduction, in the same run:");
-    println!();
-    println!("| K | fixtures (type I / II) | old: systems solved | old: time (s) | new: systems solved | new: time (s) | speed-up | systems per fixture (old / new) |");
-    println!("|---|---|---|---|---|---|---|---|");
+    outln!()?;
+    outln!("Complete enumerations of the tetrahedron (P+S, both types), the thesis's algorithm (every P+S candidate solved) against the exact rules and the symmetry reduction, in the same run:")?;
+    outln!()?;
+    outln!("| K | fixtures (type I / II) | old: systems solved | old: time (s) | new: systems solved | new: time (s) | speed-up | systems per fixture (old / new) |")?;
+    outln!("|---|---|---|---|---|---|---|---|")?;
     for &k in &grids {
         let p = tet_params(k);
         let new = enumerate(&part, &p, true, Shard::WHOLE)?;
@@ -258,7 +259,7 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                 );
             }
         }
-        println!(
+        outln!(
             "| {k} | {} ({} / {}) | {} | {} | {} | {:.2} | {} | {} / {:.1} |",
             new.counts.fixtures,
             new.by_type.0,
@@ -274,21 +275,21 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
             old.as_ref()
                 .map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
             per_fixture(&new.counts)
-        );
+        )?;
     }
     let Some(block) = block else {
         return Ok(());
     };
     if a.block_max_grid > 0 {
-        println!();
-        println!(
+        outln!()?;
+        outln!(
             "The machined block ({}: {} faces; 25 mm pitch, 6 heights 10 mm apart, locator radius 6 mm), both types, P+S and the exact rules (targets: at most 50 systems per fixture at K = 4, K = 6 in under 5 minutes on 2 cores, first fixtures within a second):",
             a.block,
             block.face_count()
-        );
-        println!();
-        println!("| K | face quadruples | candidates after the rules | systems solved | fixtures | systems per fixture | first fixture (s) | time (s) | old: systems solved | old: systems per fixture | old: time (s) |");
-        println!("|---|---|---|---|---|---|---|---|---|---|---|");
+        )?;
+        outln!()?;
+        outln!("| K | face quadruples | candidates after the rules | systems solved | fixtures | systems per fixture | first fixture (s) | time (s) | old: systems solved | old: systems per fixture | old: time (s) |")?;
+        outln!("|---|---|---|---|---|---|---|---|---|---|---|")?;
         for k in 3..=a.block_max_grid {
             let p = block_params(k);
             let new = enumerate(&block, &p, true, Shard::WHOLE)?;
@@ -306,7 +307,7 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                     );
                 }
             }
-            println!(
+            outln!(
                 "| {k} | {} | {} | {} | {} | {:.1} | {} | {:.1} | {} | {} | {} |",
                 new.counts.face_quadruples,
                 new.counts.candidates,
@@ -321,7 +322,7 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
                     .map_or("-".into(), |o| format!("{:.1}", per_fixture(&o.counts))),
                 old.as_ref()
                     .map_or("-".into(), |o| format!("{:.1}", o.secs)),
-            );
+            )?;
         }
     }
     if a.shard_grid > 0 {
@@ -367,16 +368,18 @@ fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
             one.counts.fixtures
         );
     }
-    println!();
-    println!("Local shards of the block at K = {k} (each shard one thread; the 2 shards run at the same time):");
-    println!();
-    println!("| shards | fixtures | wall time (s) | shard times (s) | speed-up |");
-    println!("|---|---|---|---|---|");
-    println!(
+    outln!()?;
+    outln!("Local shards of the block at K = {k} (each shard one thread; the 2 shards run at the same time):")?;
+    outln!()?;
+    outln!("| shards | fixtures | wall time (s) | shard times (s) | speed-up |")?;
+    outln!("|---|---|---|---|---|")?;
+    outln!(
         "| 1 | {} | {:.2} | {:.2} | 1× |",
-        one.counts.fixtures, one.secs, one.secs
-    );
-    println!(
+        one.counts.fixtures,
+        one.secs,
+        one.secs
+    )?;
+    outln!(
         "| 2 | {} ({} + {}) | {:.2} | {:.2}, {:.2} | {:.2}× |",
         merged,
         a.counts.fixtures,
@@ -385,7 +388,7 @@ fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
         a.secs,
         b.secs,
         one.secs / wall
-    );
+    )?;
     Ok(())
 }
 
@@ -429,32 +432,32 @@ fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyho
     let rate_max = rates.iter().cloned().fold(0.0, f64::max);
     let rate_mean = rates.iter().sum::<f64>() / rates.len() as f64;
     let busiest = *loads.iter().max().unwrap_or(&0);
-    println!();
-    println!(
+    outln!()?;
+    outln!(
         "Projection of the block at K = {k} on {n} cores: {} units of work, {} estimated candidates in all (planning {:.2} s), split into {n} shards by estimated cost (busiest shard {} , lightest {}); measured shards (one thread each):",
         whole.units.len(),
         total,
         plan_secs,
         busiest,
         loads.iter().min().unwrap_or(&0)
-    );
-    println!();
-    println!("| shard | estimated candidates | time (s) | fixtures | systems solved | µs per estimated candidate |");
-    println!("|---|---|---|---|---|---|");
+    )?;
+    outln!()?;
+    outln!("| shard | estimated candidates | time (s) | fixtures | systems solved | µs per estimated candidate |")?;
+    outln!("|---|---|---|---|---|---|")?;
     for (i, l, s, f, sys) in &rows {
-        println!(
+        outln!(
             "| {i}/{n} | {l} | {s:.2} | {f} | {sys} | {:.3} |",
             s / (*l).max(1) as f64 * 1e6
-        );
+        )?;
     }
-    println!();
-    println!(
+    outln!()?;
+    outln!(
         "projected wall time on {n} cores: {:.1} s (the busiest shard at the measured mean rate; {:.1} s at the slowest measured rate), plus about {:.1} s of planning per shard; one core would need about {:.0} s",
         busiest as f64 * rate_mean,
         busiest as f64 * rate_max,
         plan_secs,
         total as f64 * rate_mean
-    );
+    )?;
     Ok(())
 }
 
@@ -476,21 +479,21 @@ pub fn pose(a: PoseBench) -> anyhow::Result<()> {
     if a.instances == 0 || a.timed == 0 {
         crate::bad_input!("--instances and --timed must be positive");
     }
-    println!(
+    outln!(
         "ics bench pose: planted random instances (ics_fixture::planted, seeds 0..), {} threads",
         threads()
-    );
-    println!();
+    )?;
+    outln!()?;
     // 1. Speed of the eigen solver, one core.
     let timed: Vec<PoseProblem> = (0..a.timed as u64).map(|s| planted_problem(s).0).collect();
     let (eig, nsol) = eigen_time(&timed);
-    println!(
+    outln!(
         "eigen solver: {:.2} µs per system on one core ({} systems, {:.2} real poses each; target ≤ 5 µs: {})",
         eig * 1e6,
         timed.len(),
         nsol as f64 / timed.len() as f64,
         if eig <= 5e-6 { "met" } else { "NOT met" }
-    );
+    )?;
     // 2. Completeness against the tight homotopy reference.
     let t = Instant::now();
     let rows: Vec<(usize, usize, usize, usize, bool, usize)> = (0..a.instances as u64)
@@ -535,16 +538,16 @@ pub fn pose(a: PoseBench) -> anyhow::Result<()> {
                 .fold(0.0, f64::max)
         })
         .fold(0.0, f64::max);
-    println!();
-    println!("| instances | reference with all 8 finite solutions | real poses (eigen) | missed by eigen | eigen not in a complete reference | eigen not in an incomplete reference | planted pose found | worst residual |");
-    println!("|---|---|---|---|---|---|---|---|");
-    println!("| {} | {complete} | {poses} | {missed} | {extra} | {extra_incomplete} | {planted} | {worst:.1e} |", a.instances);
-    println!();
-    println!(
+    outln!()?;
+    outln!("| instances | reference with all 8 finite solutions | real poses (eigen) | missed by eigen | eigen not in a complete reference | eigen not in an incomplete reference | planted pose found | worst residual |")?;
+    outln!("|---|---|---|---|---|---|---|---|")?;
+    outln!("| {} | {complete} | {poses} | {missed} | {extra} | {extra_incomplete} | {planted} | {worst:.1e} |", a.instances)?;
+    outln!()?;
+    outln!(
         "homotopy reference (thesis system, Bézout 64, tight tolerances, up to 3 runs): {:.1} ms per system per thread; eigen solver {:.0}× faster",
         hom * 1e3,
         hom / eig
-    );
+    )?;
     if missed > 0 || extra > 0 {
         anyhow::bail!(
             "the eigen solver and the complete references disagree: {missed} missed, {extra} extra"
@@ -611,21 +614,21 @@ fn phc(eig: &f64) -> anyhow::Result<()> {
         let _ = r;
     }
     let _ = std::fs::remove_dir_all(&dir);
-    println!();
-    println!("| on the same {n} systems | time per system | vs eigen |");
-    println!("|---|---|---|");
-    println!(
+    outln!()?;
+    outln!("| on the same {n} systems | time per system | vs eigen |")?;
+    outln!("|---|---|---|")?;
+    outln!(
         "| PHCpack `phc -b` (blackbox, process included) | {:.1} ms | {:.0}× |",
         total / n as f64 * 1e3,
         total / n as f64 / eig
-    );
-    println!(
+    )?;
+    outln!(
         "| ics homotopy (default tolerances) | {:.1} ms | {:.0}× |",
         ours / n as f64 * 1e3,
         ours / n as f64 / eig
-    );
-    println!("| ics eigen solver | {:.2} µs | 1× |", eig * 1e6);
-    println!();
-    println!("PHCpack real solutions (proper and mirror): {real_phc} in total; the count agrees with the ics reference on {agree} of {n} systems.");
+    )?;
+    outln!("| ics eigen solver | {:.2} µs | 1× |", eig * 1e6)?;
+    outln!()?;
+    outln!("PHCpack real solutions (proper and mirror): {real_phc} in total; the count agrees with the ics reference on {agree} of {n} systems.")?;
     Ok(())
 }
