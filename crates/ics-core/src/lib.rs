@@ -17,6 +17,7 @@
 //! * [`pose`]: [`Pose2`](math::Pose2) and [`Pose3`](math::Pose3), the one
 //!   rigid-motion type per dimension.
 //! * [`output`]: the one JSON writer (12 significant digits) of every result.
+//! * [`golden`]: the golden cases under `data/cases/` (thesis ch. 3–7).
 //! * [`mobility`]: equilibrium, closure, second-order immobility (§2.3, §3.3).
 //!
 //! ```
@@ -27,6 +28,7 @@
 
 pub mod error;
 pub mod geometry;
+pub mod golden;
 pub mod homotopy;
 pub mod lattice;
 pub mod lp;

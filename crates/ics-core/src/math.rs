@@ -39,8 +39,6 @@ pub type Iso3 = na::Isometry3<Real>;
 pub type Rot2 = na::UnitComplex<Real>;
 /// A spatial rotation as a matrix.
 pub type Rot3 = na::Rotation3<Real>;
-/// A spatial rotation as a unit quaternion.
-pub type UnitQuat = na::UnitQuaternion<Real>;
 
 /// The skew-symmetric matrix `[a×]` with `[a×] x = a × x` (thesis §2.3).
 ///

@@ -1,11 +1,12 @@
 //! The documented results of `ics jamming` and `ics jamming four-robots`
 //! (docs/json.md): typed, serialized by the workspace's rounding writer.
 
-use crate::four::{FourRobotCheck, FourRobotPlan, FourRobotSearch};
+use crate::four::{self, FourRobotCheck, FourRobotPlan, FourRobotSearch, FourRobotSetting};
 use crate::range::JammingRange;
 use crate::setting::JammingSetting;
 use crate::sweep::{SweepParameter, SweepRow};
-use ics_core::math::Real;
+use crate::FrictionError;
+use ics_core::math::{Pose2, Real};
 use ics_core::report::PartReport;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -137,4 +138,64 @@ pub struct FourRobotReport {
     pub counts: FourRobotCounts,
     /// Wall time (seconds).
     pub seconds: Real,
+}
+
+impl FourRobotReport {
+    /// The four-robot push grasp of §7.5, timed: the check of `pushers`
+    /// (fractions `t1,t2` of the grasped edge) when given, the search over
+    /// `grid` placements per side of the foot, and the plan with the chosen
+    /// placement (`pushers` when jam-free, else the search's best) leaving
+    /// the polygon immobilized at `pose`. `plan` is `None` when no chosen
+    /// placement is jam-free.
+    pub fn compute(
+        name: &str,
+        setting: &JammingSetting,
+        pushers: Option<[Real; 2]>,
+        grid: usize,
+        start_fraction: Real,
+        pose: Pose2,
+    ) -> Result<FourRobotReport, FrictionError> {
+        let t0 = std::time::Instant::now();
+        let with = |p: [Real; 2]| FourRobotSetting {
+            base: setting.clone(),
+            pushers: p,
+            start_fraction,
+        };
+        let check = pushers.map(|p| four::check(&with(p))).transpose()?;
+        let search = four::search(setting, grid, start_fraction)?;
+        let chosen = match &check {
+            Some(c) if c.jam_free => Some(c.clone()),
+            Some(_) => None,
+            None => search.best.map(|i| search.placements[i].clone()),
+        };
+        let plan = chosen
+            .as_ref()
+            .map(|c| four::plan(&with(c.pushers), c, pose));
+        Ok(FourRobotReport {
+            part: PartReport::polygon(name, &setting.polygon),
+            friction: FrictionParams::of(setting),
+            edges: setting.edges,
+            robots: setting.robots.map(|p| [p.x, p.y]),
+            direction: setting.direction,
+            foot_fraction: four::foot_fraction(setting),
+            counts: FourRobotCounts {
+                placements: search.placements.len(),
+                jam_free: search.jam_free.len(),
+            },
+            seconds: t0.elapsed().as_secs_f64(),
+            check,
+            search,
+            plan,
+        })
+    }
+
+    /// The placement the plan uses: the checked one when jam-free, else the
+    /// search's best; `None` when there is no plan.
+    pub fn chosen(&self) -> Option<&FourRobotCheck> {
+        self.plan.as_ref()?;
+        match &self.check {
+            Some(c) => Some(c),
+            None => self.search.best.map(|i| &self.search.placements[i]),
+        }
+    }
 }

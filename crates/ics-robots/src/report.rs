@@ -4,6 +4,7 @@
 //! units, angles in radians, indices 0-based.
 
 use crate::cage::CageAnalysis;
+use crate::error::RobotsError;
 use crate::follow::Following;
 use crate::micad::{Micad, MicadCase, TripleResult};
 use crate::motion::{grasp_execution, Step};
@@ -378,6 +379,55 @@ pub struct MicadReport {
     pub counts: MicadCounts,
     /// Wall time.
     pub seconds: Real,
+}
+
+impl MicadReport {
+    /// Computes the capture discs of `edges`, or without them of every edge
+    /// triple (the best one reported in full), timed. Returns the report and
+    /// the chosen triple's discs. Thesis §6.2; an error when the triple has
+    /// no discs, [`RobotsError::NoPlan`] when no triple has any.
+    pub fn compute(
+        name: &str,
+        polygon: &ConvexPolygon,
+        robot_radius: Real,
+        edges: Option<[usize; 3]>,
+    ) -> Result<(MicadReport, Micad), RobotsError> {
+        let t0 = std::time::Instant::now();
+        let (m, triples) = match edges {
+            Some(e) => (crate::micad::micad(polygon, robot_radius, e)?, None),
+            None => {
+                let all = crate::micad::all_micads(polygon, robot_radius);
+                let best = all.iter().find_map(|t| t.micad.as_ref().ok()).cloned();
+                let Some(best) = best else {
+                    return Err(RobotsError::NoPlan(format!(
+                        "no edge triple of {name} has capture discs for robots of radius {robot_radius}"
+                    )));
+                };
+                (best, Some(all))
+            }
+        };
+        let counts = match &triples {
+            Some(t) => MicadCounts {
+                triples: t.len(),
+                with_discs: t.iter().filter(|x| x.micad.is_ok()).count(),
+            },
+            None => MicadCounts {
+                triples: 1,
+                with_discs: 1,
+            },
+        };
+        let report = MicadReport {
+            part: PartReport::polygon(name, polygon),
+            robots: RobotsParams { robot_radius },
+            micad: MicadSummary::of(&m),
+            triples: triples
+                .as_ref()
+                .map(|t| t.iter().map(TripleSummary::of).collect()),
+            counts,
+            seconds: t0.elapsed().as_secs_f64(),
+        };
+        Ok((report, m))
+    }
 }
 
 /// `counts` of `ics robots follow` and `ics robots navigate`.

@@ -7,9 +7,8 @@ use crate::no_solution;
 use crate::out::{print_json, write_stdout, OutDir};
 use clap::{Args, Subcommand};
 use ics_core::math::{Pose2, Real};
-use ics_core::report::PartReport;
-use ics_friction::four::{self, FourRobotSetting};
-use ics_friction::report::{FourRobotCounts, FourRobotReport, FrictionParams, JammingReport};
+use ics_friction::four;
+use ics_friction::report::{FourRobotReport, JammingReport};
 use ics_friction::sweep::{self, SweepParameter};
 use ics_friction::{FrictionError, JammingProblem, JammingSetting, Method, Parameter};
 use std::path::PathBuf;
@@ -344,57 +343,18 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
     }
     let [x, y, th] = crate::opts::parse_reals::<3>(&a.pose, "pose", "x,y,θ")?;
     let pose = Pose2::new(x, y, th);
-    let given = pushers.map(|p| FourRobotSetting {
-        base: s.clone(),
-        pushers: p,
-        start_fraction: a.start_fraction,
-    });
-    if let Some(g) = &given {
+    if let Some([t1, t2]) = pushers {
         // Validate the placement before anything is computed or written.
         let tc = four::foot_fraction(&s);
-        let [t1, t2] = g.pushers;
         if !(t1 > 0.0 && t1 < tc && tc < t2 && t2 < 1.0) {
             bad_input!("--pushers: need 0 < t1 < {tc:.6} < t2 < 1 (fractions of edge {}, {tc:.6} being the grasp's foot), got {t1},{t2}", s.edges[0]);
         }
     }
     let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
-    let t0 = Instant::now();
-    let check = given.as_ref().map(four::check).transpose().map_err(user)?;
-    let search = four::search(&s, a.grid, a.start_fraction).map_err(user)?;
-    let chosen = match (&check, &given) {
-        (Some(c), Some(g)) if c.jam_free => Some((g.clone(), c.clone())),
-        (Some(_), Some(_)) => None,
-        _ => search.best.map(|i| {
-            let c = search.placements[i].clone();
-            (
-                FourRobotSetting {
-                    base: s.clone(),
-                    pushers: c.pushers,
-                    start_fraction: a.start_fraction,
-                },
-                c,
-            )
-        }),
-    };
-    let plan = chosen.as_ref().map(|(g, c)| four::plan(g, c, pose));
-    let report = FourRobotReport {
-        part: PartReport::polygon(&name, &s.polygon),
-        friction: FrictionParams::of(&s),
-        edges: s.edges,
-        robots: s.robots.map(|p| [p.x, p.y]),
-        direction: s.direction,
-        foot_fraction: four::foot_fraction(&s),
-        counts: FourRobotCounts {
-            placements: search.placements.len(),
-            jam_free: search.jam_free.len(),
-        },
-        seconds: t0.elapsed().as_secs_f64(),
-        check,
-        search,
-        plan,
-    };
+    let report = FourRobotReport::compute(&name, &s, pushers, a.grid, a.start_fraction, pose)
+        .map_err(user)?;
     if let Some(dir) = dir {
-        if let (Some((_, c)), Some(p)) = (&chosen, &report.plan) {
+        if let (Some(c), Some(p)) = (report.chosen(), &report.plan) {
             let title = format!("{name}: four-robot push grasp, edges {:?}", s.edges);
             let svg = ics_viz::friction::four_svg(
                 &s.polygon,

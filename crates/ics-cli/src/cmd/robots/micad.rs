@@ -2,13 +2,11 @@
 
 use super::{load, parse_edges, user};
 use crate::out::OutDir;
-use crate::{no_solution, outln};
+use crate::outln;
 use clap::Args;
 use ics_core::math::Real;
-use ics_robots::micad::{all_micads, micad};
-use ics_robots::report::{MicadCounts, MicadReport, MicadSummary, RobotsParams, TripleSummary};
+use ics_robots::report::MicadReport;
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// Arguments of `ics robots micad`.
 #[derive(Args, Debug)]
@@ -33,43 +31,7 @@ pub fn run(a: MicadArgs) -> anyhow::Result<()> {
     let edges = a.edges.as_deref().map(parse_edges).transpose()?;
     let (name, poly) = load(&a.polygon, a.robot_radius)?;
     let svg = a.svg.as_deref().map(OutDir::prepare).transpose()?;
-    let t0 = Instant::now();
-    let (m, triples) = match edges {
-        Some(e) => (micad(&poly, a.robot_radius, e).map_err(user)?, None),
-        None => {
-            let all = all_micads(&poly, a.robot_radius);
-            let Some(best) = all.iter().find_map(|t| t.micad.as_ref().ok()).cloned() else {
-                no_solution!(
-                    "no edge triple of {name} has capture discs for robots of radius {}",
-                    a.robot_radius
-                );
-            };
-            (best, Some(all))
-        }
-    };
-    let seconds = t0.elapsed().as_secs_f64();
-    let counts = match &triples {
-        Some(t) => MicadCounts {
-            triples: t.len(),
-            with_discs: t.iter().filter(|x| x.micad.is_ok()).count(),
-        },
-        None => MicadCounts {
-            triples: 1,
-            with_discs: 1,
-        },
-    };
-    let report = MicadReport {
-        part: ics_core::report::PartReport::polygon(&name, &poly),
-        robots: RobotsParams {
-            robot_radius: a.robot_radius,
-        },
-        micad: MicadSummary::of(&m),
-        triples: triples
-            .as_ref()
-            .map(|t| t.iter().map(TripleSummary::of).collect()),
-        counts,
-        seconds,
-    };
+    let (report, m) = MicadReport::compute(&name, &poly, a.robot_radius, edges).map_err(user)?;
     if let Some(dir) = svg {
         let title = format!(
             "{}: MICaDs of edges {:?}",
