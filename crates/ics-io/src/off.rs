@@ -101,7 +101,7 @@ pub(crate) fn parse(bytes: &[u8], path: &str) -> Result<(Vec<Point3>, Vec<Vec<us
                 format!("face {fi} must start with its vertex count"),
             )
         })?;
-        if xs.len() < k + 1 {
+        if xs.len() <= k {
             return Err(IoError::parse(
                 path,
                 Some(l),

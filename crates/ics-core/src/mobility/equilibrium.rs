@@ -165,6 +165,10 @@ pub fn max_min_equilibrium(wrenches: &[Vec<Real>]) -> Option<(Vec<Real>, Real)> 
 /// (columns), from the eigen-decomposition of `aᵀa`.
 pub(crate) fn null_space(a: &DMatrix<Real>, rel_tol: Real) -> (usize, DMatrix<Real>) {
     let ncols = a.ncols();
+    if ncols == 0 {
+        // No unknowns (e.g. an empty reciprocal space): an empty basis.
+        return (0, DMatrix::zeros(0, 0));
+    }
     let ata = a.transpose() * a;
     let eig = nalgebra::SymmetricEigen::new(ata);
     let max = eig
