@@ -145,6 +145,8 @@ pub fn run(a: OutputBench) -> anyhow::Result<()> {
         per_set * 1e3,
         100.0 * per_set / (per_set + compute)
     )?;
+    // Commands with small results: the whole run against its serialization.
+    small_results(a.repeat)?;
     outln!()?;
     outln!(
         "targets: 5,404 grasps (scaled from the K = 7 row) written in {:.2} ms of CPU (< 10 ms: {}); JSONL {:.2} million fixtures per minute (>= 1: {})",
@@ -154,4 +156,78 @@ pub fn run(a: OutputBench) -> anyhow::Result<()> {
         if rate * 60.0 >= 1e6 { "met" } else { "NOT met" }
     )?;
     Ok(())
+}
+
+/// Times the serialization of one typed result (median CPU seconds, bytes)
+/// and prints its row beside the compute time.
+fn row<T: serde::Serialize>(
+    label: &str,
+    command: &str,
+    compute: f64,
+    r: &T,
+    repeat: usize,
+) -> anyhow::Result<()> {
+    let mut ser = Vec::new();
+    let mut bytes = 0;
+    for _ in 0..repeat {
+        let mut sink = Sink(0);
+        let t = Instant::now();
+        to_writer_pretty(&mut sink, &Document::new(command, r))?;
+        ser.push(t.elapsed().as_secs_f64());
+        bytes = sink.0;
+    }
+    let s = median(ser);
+    outln!(
+        "| {label} | 1 result | {bytes} | {:.1} | {:.3} | {:.1}% |",
+        compute * 1e3,
+        s * 1e3,
+        100.0 * s / (s + compute)
+    )?;
+    Ok(())
+}
+
+/// `ics robots plan` and `ics jamming --sweep` on the documented examples.
+fn small_results(repeat: usize) -> anyhow::Result<()> {
+    let (_, tri) = ics_io::load_polygon("triangle")?;
+    let t = std::time::Instant::now();
+    let p = ics_robots::plan(
+        &tri,
+        31.0,
+        ics_core::math::Pose2::new(0.0, 0.0, 0.0),
+        ics_core::math::Pose2::new(650.0, 120.0, 1.0),
+        &ics_robots::PlanOptions::default(),
+    )?;
+    let c = t.elapsed().as_secs_f64();
+    let r = ics_robots::report::PlanReport::new("triangle", &p, 0, c);
+    row(
+        "ics robots plan triangle --robot-radius 31 --start 0,0,0 --goal 650,120,1",
+        "robots plan",
+        c,
+        &r,
+        repeat,
+    )?;
+    let unit = ics_core::geometry::ConvexPolygon::new(
+        vec![
+            ics_core::math::Point2::new(0.0, 0.0),
+            ics_core::math::Point2::new(1.0, 0.0),
+            ics_core::math::Point2::new(0.5, 0.75f64.sqrt()),
+        ],
+        &ics_core::Tolerances::default(),
+    )?;
+    let t = std::time::Instant::now();
+    let s = ics_friction::JammingSetting::new(&unit, [0, 1, 2], 0.0, 20f64.to_radians())?;
+    let range = ics_friction::JammingProblem::new(&s)?.range()?;
+    let mut r = ics_friction::report::JammingReport::new("unit-triangle", &s, range);
+    let values = ics_friction::sweep::values(s.direction - 0.5, s.direction + 0.5, 200)?;
+    r.sweep =
+        ics_friction::sweep::sweep(&s, ics_friction::sweep::SweepParameter::Direction, &values)?;
+    r.counts.sweep_rows = r.sweep.len();
+    let c = t.elapsed().as_secs_f64();
+    row(
+        "ics jamming unit-triangle --friction-angle 20 --sweep direction --steps 200",
+        "jamming",
+        c,
+        &r,
+        repeat,
+    )
 }
