@@ -41,14 +41,17 @@ pub fn round12(x: Real) -> Real {
         return if x == 0.0 { 0.0 } else { x };
     }
     let a = x.abs();
-    // The decimal exponent e with 10^e ≤ |x| < 10^(e+1), from a table in
-    // the common range (no logarithm), else from log10.
+    // The decimal exponent e with 10^e ≤ |x| < 10^(e+1). In the common
+    // range from the binary exponent b (2^b ≤ |x| < 2^(b+1), so e is
+    // ⌊b·log10 2⌋ or one more; one table lookup decides), else from log10.
     let e = if (1e-10..1e12).contains(&a) {
-        let mut e = -10i32;
-        while e < 11 && a >= POW10[(e + 1 + 22) as usize] {
-            e += 1;
+        let b = ((a.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        let e0 = (b as Real * std::f64::consts::LOG10_2).floor() as i32;
+        if a >= POW10[(e0 + 1 + 22) as usize] {
+            e0 + 1
+        } else {
+            e0
         }
-        e
     } else {
         a.log10().floor() as i32
     };
@@ -410,6 +413,36 @@ mod tests {
             serde_json::from_str::<serde_json::Value>(&line).unwrap(),
             back
         );
+    }
+
+    /// The exponent shortcut of the common range against the digits that
+    /// `format!` prints, at and around every power of ten and at random.
+    #[test]
+    fn round12_common_range_matches_the_formatter() {
+        let mut xs = Vec::new();
+        for k in -10..=12 {
+            let p: f64 = format!("1e{k}").parse().unwrap();
+            for x in [
+                p,
+                f64::from_bits(p.to_bits() - 1),
+                f64::from_bits(p.to_bits() + 1),
+            ] {
+                xs.extend([x, -x, 9.999999999995 * p / 10.0, 1.2345678901234 * p]);
+            }
+        }
+        let mut rng = crate::rng::SplitMix64::new(11);
+        for _ in 0..50000 {
+            xs.push(rng.uniform(-1.0, 1.0) * 10f64.powf(rng.uniform(-10.0, 12.0)));
+        }
+        for x in xs {
+            let exact: f64 = format!("{x:.11e}").parse().unwrap();
+            let r = round12(x);
+            let unit = 10f64.powi(x.abs().log10().floor() as i32 - 11);
+            assert!(
+                (r - exact).abs() <= 1.01 * unit,
+                "{x:e}: {r:e} vs {exact:e}"
+            );
+        }
     }
 
     #[test]
