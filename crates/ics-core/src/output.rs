@@ -218,15 +218,83 @@ impl<W: Write> JsonArrayStream<W> {
     }
 }
 
+/// Writes the finite `x` rounded to 12 significant digits, byte for byte as
+/// serde_json writes [`round12`]`(x)`. In the common range 1e-5 ≤ |x| < 1e12
+/// the 12 digits are formatted directly from the scaled integer (about
+/// twice as fast as rounding and then searching the shortest form: the
+/// shortest form of a 12-digit decimal is its own digits, since any other
+/// decimal of at most 12 digits lies more than an ulp away); elsewhere
+/// through [`round12`] and serde_json.
+fn write12<W: ?Sized + Write>(w: &mut W, x: f64) -> io::Result<()> {
+    let a = x.abs();
+    if !(1e-5..1e12).contains(&a) {
+        return CompactFormatter.write_f64(w, round12(x));
+    }
+    let b = ((a.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let e0 = (b as Real * std::f64::consts::LOG10_2).floor() as i32;
+    let mut e = if a >= POW10[(e0 + 1 + 22) as usize] {
+        e0 + 1
+    } else {
+        e0
+    };
+    // The same product round12 rounds, so the same 12 digits.
+    let mut m = (a * POW10[(11 - e + 22) as usize]).round() as u64;
+    if m >= 1_000_000_000_000 {
+        // 9.9999999999995 rounds to 10.0000000000.
+        m /= 10;
+        e += 1;
+    }
+    if m < 100_000_000_000 {
+        return CompactFormatter.write_f64(w, round12(x));
+    }
+    let mut digits = [0u8; 12];
+    for d in digits.iter_mut().rev() {
+        *d = b'0' + (m % 10) as u8;
+        m /= 10;
+    }
+    let len = 12 - digits.iter().rev().take_while(|&&d| d == b'0').count();
+    let d = &digits[..len];
+    // serde_json's (ryu's) layout of digits × 10^k, the point after kk digits.
+    let kk = e + 1;
+    let k = kk - len as i32;
+    let mut out = [0u8; 32];
+    let mut n = 0;
+    let mut push = |bytes: &[u8]| {
+        out[n..n + bytes.len()].copy_from_slice(bytes);
+        n += bytes.len();
+    };
+    if x < 0.0 {
+        push(b"-");
+    }
+    if k >= 0 {
+        push(d);
+        for _ in 0..k {
+            push(b"0");
+        }
+        push(b".0");
+    } else if kk > 0 {
+        push(&d[..kk as usize]);
+        push(b".");
+        push(&d[kk as usize..]);
+    } else {
+        push(b"0.");
+        for _ in 0..-kk {
+            push(b"0");
+        }
+        push(d);
+    }
+    w.write_all(&out[..n])
+}
+
 /// Compact JSON with rounded floats.
 struct CompactRounding;
 
 impl Formatter for CompactRounding {
     fn write_f64<W: ?Sized + Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
-        CompactFormatter.write_f64(w, round12(value))
+        write12(w, value)
     }
     fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
-        CompactFormatter.write_f64(w, round12(value as f64))
+        write12(w, value as f64)
     }
 }
 
@@ -310,11 +378,11 @@ impl Formatter for PrettyRounding {
     scalar!(write_u128, u128);
     fn write_f32<W: ?Sized + Write>(&mut self, w: &mut W, value: f32) -> io::Result<()> {
         self.element(w, true)?;
-        CompactFormatter.write_f64(w, round12(value as f64))
+        write12(w, value as f64)
     }
     fn write_f64<W: ?Sized + Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
         self.element(w, true)?;
-        CompactFormatter.write_f64(w, round12(value))
+        write12(w, value)
     }
     fn write_number_str<W: ?Sized + Write>(&mut self, w: &mut W, value: &str) -> io::Result<()> {
         self.element(w, true)?;
@@ -413,6 +481,48 @@ mod tests {
             serde_json::from_str::<serde_json::Value>(&line).unwrap(),
             back
         );
+    }
+
+    /// The direct 12-digit formatting writes exactly what serde_json writes
+    /// for `round12(x)`, over and around the whole fast range.
+    #[test]
+    fn write12_is_serde_json_of_round12() {
+        let mut xs = vec![1e-5, 1e12, 9.9999999999995, 999999999999.5, 0.1, 1.0, 123.0];
+        for k in -6..=13 {
+            let p: f64 = format!("1e{k}").parse().unwrap();
+            for f in [
+                1.0,
+                9.9999999999995,
+                9.99999999999949,
+                1.00000000000049,
+                5.5,
+                2.0,
+            ] {
+                let x = p * f;
+                xs.extend([
+                    x,
+                    f64::from_bits(x.to_bits() - 1),
+                    f64::from_bits(x.to_bits() + 1),
+                ]);
+            }
+        }
+        let mut rng = crate::rng::SplitMix64::new(5);
+        for _ in 0..300_000 {
+            xs.push(rng.uniform(-1.0, 1.0) * 10f64.powf(rng.uniform(-6.0, 13.0)));
+        }
+        // Short decimals (few digits, trailing zeros).
+        for _ in 0..50_000 {
+            let m = (rng.uniform(0.0, 1e6)).round();
+            xs.push(m * 10f64.powi(rng.uniform(-10.0, 10.0) as i32));
+        }
+        for x in xs {
+            for x in [x, -x] {
+                let mut fast = Vec::new();
+                write12(&mut fast, x).unwrap();
+                let want = serde_json::to_string(&round12(x)).unwrap();
+                assert_eq!(String::from_utf8(fast).unwrap(), want, "{x:e}");
+            }
+        }
     }
 
     /// The exponent shortcut of the common range against the digits that
