@@ -308,10 +308,20 @@ fn process(
     r
 }
 
-/// A margin ordered totally (for the heap of the best N).
-#[derive(PartialEq, PartialOrd)]
+/// A margin ordered totally (for the heap of the best N); equality and
+/// the partial order agree with `total_cmp`.
 struct Margin(Real);
+impl PartialEq for Margin {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == std::cmp::Ordering::Equal
+    }
+}
 impl Eq for Margin {}
+impl PartialOrd for Margin {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
 impl Ord for Margin {
     fn cmp(&self, o: &Self) -> std::cmp::Ordering {
         self.0.total_cmp(&o.0)
