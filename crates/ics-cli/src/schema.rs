@@ -54,6 +54,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             "jamming-four-robots",
             schema_for!(Document<'static, ics_friction::report::FourRobotReport>),
         ),
+        (
+            "simulate",
+            schema_for!(Document<'static, ics_sim::SimReport>),
+        ),
     ];
     for (name, s) in v.iter_mut() {
         pin_command(name, s);

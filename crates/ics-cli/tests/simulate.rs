@@ -1,21 +1,12 @@
 //! `ics simulate` end to end: planner JSON in, physics report out
 //! (issue 11's acceptance runs for the gripper, smaller runs for the
-//! others; `ics bench simulate` runs the full counts).
+//! others; `ics bench simulate` runs the full counts). Every report is
+//! validated against docs/schema/simulate.json.
 
+mod common;
+
+use common::{assert_valid, ics};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn ics(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ics"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .expect("the ics binary runs")
-}
-
-fn repo() -> PathBuf {
-    [env!("CARGO_MANIFEST_DIR"), "..", ".."].iter().collect()
-}
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("ics-sim-test-{}", std::process::id()));
@@ -33,34 +24,24 @@ fn write_output(args: &[&str], file: &Path) {
     std::fs::write(file, &o.stdout).unwrap();
 }
 
+/// `ics simulate FILE --json --quiet EXTRA...`, parsed and validated
+/// against the committed schema.
 fn simulate(file: &Path, extra: &[&str]) -> serde_json::Value {
     let f = file.to_str().unwrap();
     let mut args = vec!["simulate", f, "--json", "--quiet"];
     args.extend_from_slice(extra);
     let o = ics(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("valid JSON")
-}
-
-fn check_schema(v: &serde_json::Value) {
-    let schema = serde_json::to_value(schemars::schema_for!(ics_sim::SimReport)).unwrap();
-    let mut body = v.clone();
-    let m = body.as_object_mut().unwrap();
-    assert_eq!(m.remove("schema_version"), Some(serde_json::json!(1)));
-    assert_eq!(m.remove("command"), Some(serde_json::json!("simulate")));
-    let validator = jsonschema::validator_for(&schema).unwrap();
-    let errors: Vec<String> = validator
-        .iter_errors(&body)
-        .map(|e| e.to_string())
-        .collect();
-    assert!(errors.is_empty(), "{errors:?}");
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("valid JSON");
+    assert_eq!(v["command"], "simulate");
+    assert_valid(&v);
+    v
 }
 
 fn gripper_acceptance(part: &str, file: &str) {
     let j = tmp(file);
     write_output(&["grasp", part, "--with-ics", "--json"], &j);
     let v = simulate(&j, &["--samples", "200", "--seed", "11"]);
-    check_schema(&v);
     assert_eq!(v["input"], "grasp");
     assert_eq!(v["scenario"], "gripper_closing");
     assert_eq!(v["runs"], 200);
@@ -154,7 +135,6 @@ fn robots_plan_perturbed_executions_reach_the_goal() {
     );
     let d = tmp("rp-svg");
     let v = simulate(&j, &["--samples", "6", "--svg", d.to_str().unwrap()]);
-    check_schema(&v);
     assert_eq!(v["scenario"], "robots_plan");
     assert_eq!(v["successes"], 6);
     assert_eq!(v["left_region"], 0);
@@ -194,6 +174,116 @@ fn robots_plan_among_obstacles_needs_and_avoids_them() {
 }
 
 #[test]
+fn robots_navigate_perturbed_executions_reach_the_goal_clear_of_the_obstacles() {
+    // The navigation of the demo (ch. 6): the nominal execution and one
+    // perturbed one (robots anywhere in their discs, the polygon anywhere
+    // in their cage, every group ending anywhere in the discs' lenses);
+    // `ics bench simulate` runs 200.
+    let j = tmp("nav.json");
+    write_output(
+        &[
+            "robots",
+            "navigate",
+            "triangle",
+            "--robot-radius",
+            "31",
+            "--obstacles",
+            "data/parts/obstacles.json",
+            "--start",
+            "0,0,0",
+            "--goal",
+            "650,120,1",
+            "--json",
+        ],
+        &j,
+    );
+    let o = ics(&["simulate", j.to_str().unwrap(), "--samples", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--obstacles"));
+    let d = tmp("nav-svg");
+    let v = simulate(
+        &j,
+        &[
+            "--samples",
+            "2",
+            "--obstacles",
+            "data/parts/obstacles.json",
+            "--svg",
+            d.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(v["input"], "robots navigate");
+    assert_eq!(v["scenario"], "robots_navigation");
+    assert_eq!(v["successes"], 2, "{}", v["failures"]);
+    assert_eq!(v["left_region"], 0);
+    assert_eq!(v["touched_obstacle"], 0);
+    for r in v["records"].as_array().unwrap() {
+        assert!(r["obstacle_distance"].as_f64().unwrap() > 0.0);
+        assert_eq!(r["robots_start"].as_array().unwrap().len(), 3);
+    }
+    // The perturbed run did not start where the plan does.
+    assert_ne!(v["records"][0]["robots_start"], v["records"][1]["robots_start"]);
+    assert!(d.join("navigation-paths.svg").is_file());
+    // Its seed replays it exactly.
+    let seed = v["records"][1]["seed"].as_u64().unwrap().to_string();
+    let r = simulate(
+        &j,
+        &[
+            "--replay",
+            &seed,
+            "--obstacles",
+            "data/parts/obstacles.json",
+        ],
+    );
+    assert_eq!(r["records"][0]["start"], v["records"][1]["start"]);
+    assert_eq!(r["records"][0]["position_error"], v["records"][1]["position_error"]);
+}
+
+#[test]
+fn robots_follow_plans_are_simulated_and_tampered_discs_refused() {
+    let path = tmp("follow-path.json");
+    std::fs::write(
+        &path,
+        r#"{"path": [{"theta": 0.0, "translation": [0.0, 0.0]}, {"theta": 0.4, "translation": [60.0, 20.0]}]}"#,
+    )
+    .unwrap();
+    let j = tmp("follow.json");
+    write_output(
+        &[
+            "robots",
+            "follow",
+            "triangle",
+            "--robot-radius",
+            "31",
+            "--path",
+            path.to_str().unwrap(),
+            "--json",
+        ],
+        &j,
+    );
+    let v = simulate(&j, &["--samples", "3"]);
+    assert_eq!(v["input"], "robots follow");
+    assert_eq!(v["scenario"], "robots_navigation");
+    assert_eq!(v["successes"], 3, "{}", v["failures"]);
+    assert_eq!(v["left_region"], 0);
+    // Discs that do not match the polygon are refused, not simulated.
+    let mut t: serde_json::Value = serde_json::from_slice(&std::fs::read(&j).unwrap()).unwrap();
+    let rho = t["micad"]["radius"].as_f64().unwrap();
+    t["micad"]["radius"] = serde_json::json!(2.0 * rho);
+    let bad = tmp("follow-tampered.json");
+    std::fs::write(&bad, serde_json::to_vec(&t).unwrap()).unwrap();
+    let o = ics(&["simulate", bad.to_str().unwrap(), "--samples", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("micad"));
+    // A report of another shape is a format error naming the command.
+    t["steps"] = serde_json::json!("none");
+    std::fs::write(&bad, serde_json::to_vec(&t).unwrap()).unwrap();
+    let o = ics(&["simulate", bad.to_str().unwrap(), "--samples", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("ics robots follow"));
+}
+
+#[test]
 fn friction_jam_table() {
     let j = tmp("rpf.json");
     write_output(
@@ -212,11 +302,14 @@ fn friction_jam_table() {
         &j,
     );
     let v = simulate(&j, &["--samples", "10", "--friction", "0.3"]);
-    check_schema(&v);
     assert_eq!(v["scenario"], "push_grasps");
     let t = &v["jam_table"];
     let p = &t["predicted"];
     assert!(p["lo"].as_f64().unwrap() < 0.0 && p["hi"].as_f64().unwrap() > 0.0);
+    // The friction library's prediction (the quartic of §7.3.2 for disc
+    // robots), checked against the brute-force LP scan of the same push.
+    assert!(p["source"].as_str().unwrap().contains("ics_friction"));
+    assert!(t["lp_scan_difference"].as_f64().unwrap() < 1e-5, "{t}");
     let si = t["started_inside"].as_u64().unwrap();
     let so = t["started_outside"].as_u64().unwrap();
     assert_eq!(si + so, 10);

@@ -4,13 +4,15 @@
 //! *jams* when robot 0 stalls with the polygon away from the immobilizing
 //! pose (case (c) of §7.1).
 //!
-//! The predicted jamming range is an input ([`JamRange`]). Until the
-//! friction library provides one, [`lp_jamming_range`] computes it by brute
-//! force: on the three-contact curve of the push (robot 0 on its line, the
-//! polygon touching all three robots), an LP tells at each orientation
-//! whether forces inside the three friction cones can balance (§7.3, no
-//! friction with the plane); the range is the interval of such orientations
-//! around θ₀, refined by bisection at its ends.
+//! The predicted jamming range ([`JamRange`]) is the friction library's
+//! `ics_friction::jamming_range` (closed form for point robots, the
+//! quartic of §7.3.2 for discs; [`predicted_range`]). Beside it,
+//! [`lp_jamming_range`] computes the same range by brute force: on the
+//! three-contact curve of the push (robot 0 on its line, the polygon
+//! touching all three robots), an LP tells at each orientation whether
+//! forces inside the three friction cones can balance (§7.3, no friction
+//! with the plane); the range is the interval of such orientations around
+//! θ₀, refined by bisection at its ends.
 
 use crate::convert::d2;
 use crate::robots::read_cage;
@@ -161,6 +163,40 @@ pub fn lp_jamming_range(s: &PushSetup, mu: Real, span: Real, samples: usize) -> 
         hi: edge(1.0),
         source: "lp scan (ics-sim)".into(),
     })
+}
+
+/// The jamming range of the push `s` with robot–polygon friction `mu`
+/// predicted by the friction library (thesis §7.3, no friction against
+/// the plane): the library works in the polygon frame with the polygon
+/// immobilized at the identity, so the push direction is taken into that
+/// frame and the range placed back around the grasp's orientation. Also
+/// returns the library's full answer.
+pub fn predicted_range(
+    s: &PushSetup,
+    mu: Real,
+) -> Result<(JamRange, ics_friction::JammingRange), ics_friction::FrictionError> {
+    let g = &s.grasp;
+    let push = rotate(&-s.direction, -g.pose.theta);
+    let mut setting = ics_friction::JammingSetting::new(&g.polygon, g.edges, g.robot_radius, mu.atan())?
+        .with_direction(push.y.atan2(push.x));
+    setting.robots = g.contacts;
+    let r = ics_friction::jamming_range(&setting)?;
+    let th0 = g.pose.theta;
+    Ok((
+        JamRange {
+            lo: th0 + r.theta_cw,
+            hi: th0 + r.theta_ccw,
+            source: format!(
+                "ics_friction::jamming_range ({})",
+                match r.method {
+                    ics_friction::Method::ClosedForm => "closed form, point robots",
+                    ics_friction::Method::Quartic => "quartic of §7.3.2, disc robots",
+                    ics_friction::Method::Lp => "LP and bisection",
+                }
+            ),
+        },
+        r,
+    ))
 }
 
 /// How a push ended.

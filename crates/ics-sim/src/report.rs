@@ -16,6 +16,9 @@ pub enum Scenario {
     InHandPlan,
     /// Perturbed executions of an `ics robots plan` plan (ch. 5).
     RobotsPlan,
+    /// Perturbed executions of an `ics robots navigate` or `ics robots
+    /// follow` plan (ch. 6).
+    RobotsNavigation,
     /// Push grasps with robot–object friction (ch. 7).
     PushGrasps,
 }
@@ -83,6 +86,8 @@ pub struct RunRecord {
     pub start: [Real; 3],
     /// Robot 0's start for robot plans.
     pub robot0: Option<[Real; 2]>,
+    /// Navigation plans: the three robots' starts (in their capture discs).
+    pub robots_start: Option<[[Real; 2]; 3]>,
     /// Final position error / L (the largest over the immobilized poses
     /// of a plan).
     pub position_error: Real,
@@ -117,8 +122,16 @@ pub struct RunRecord {
 pub struct JamTable {
     /// μ = tan α_f.
     pub friction: Real,
-    /// The predicted jamming range used.
+    /// The predicted jamming range the runs are classified by: the
+    /// friction library's `ics_friction::jamming_range` (thesis §7.3),
+    /// unless an explicit range was given.
     pub predicted: Option<JamRange>,
+    /// The brute-force LP scan of ics-sim over the same push, beside the
+    /// prediction (an independent check of it).
+    pub lp_scan: Option<JamRange>,
+    /// The largest difference between the ends of `predicted` and
+    /// `lp_scan` (radians).
+    pub lp_scan_difference: Option<Real>,
     /// Runs that started inside the predicted range.
     pub started_inside: usize,
     /// Of those, how many jammed.
@@ -167,7 +180,7 @@ pub enum Trace {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct SimReport {
     /// The planner whose result was read (`"grasp"`, `"manipulate"`,
-    /// `"robots plan"`).
+    /// `"robots plan"`, `"robots navigate"`, `"robots follow"`).
     pub input: String,
     /// What was simulated.
     pub scenario: Scenario,

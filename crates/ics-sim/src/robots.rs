@@ -217,12 +217,42 @@ impl RobotsWorld {
         self.scale
     }
 
-    fn step_robot(&mut self, i: usize, c: Point2) {
+    fn place(&mut self, i: usize, c: Point2) {
         self.q[i] = c;
         self.world.bodies[self.robots[i]].set_next_kinematic_translation(d2::p(&c));
+    }
+
+    fn advance(&mut self) {
         self.world.step();
         self.time += self.settings.dt;
         self.steps += 1;
+    }
+
+    fn step_robot(&mut self, i: usize, c: Point2) {
+        self.place(i, c);
+        self.advance();
+    }
+
+    /// Move the three robots together along straight lines to `to` (a
+    /// group of simultaneous motions, thesis §6.3), quasi-statically: the
+    /// robot with the longest way moves at the set speed, the others in
+    /// proportion, so that all arrive together; `observe` is called after
+    /// every step.
+    pub fn drive_all(&mut self, to: [Point2; 3], observe: &mut dyn FnMut(&mut Self)) {
+        let from = self.q;
+        let len = (0..3)
+            .map(|i| (to[i] - from[i]).norm())
+            .fold(0.0, Real::max);
+        let v = self.settings.speed * self.scale * self.settings.dt;
+        let n = (len / v).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            let u = k as Real / n as Real;
+            for i in 0..3 {
+                self.place(i, from[i] + (to[i] - from[i]) * u);
+            }
+            self.advance();
+            observe(self);
+        }
     }
 
     /// Move robot `i` along `path` from where it is, quasi-statically;

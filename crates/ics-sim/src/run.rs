@@ -2,9 +2,10 @@
 //! times, and summarise.
 
 use crate::closing::{close_on, run_in_hand, Acceptance};
-use crate::friction::{lp_jamming_range, push, JamRange, PushOutcome, PushSetup};
+use crate::friction::{lp_jamming_range, predicted_range, push, JamRange, PushOutcome, PushSetup};
 use crate::gripper::PinSetting;
 use crate::input::{self, InputError, Kind};
+use crate::navigation::NavigationInput;
 use crate::report::{EngineReport, JamTable, Quantiles, RunRecord, Scenario, SimReport, Trace};
 use crate::robot_plan::{execute, nominal, perturb, RobotPlanInput};
 use crate::robots::{cage_slice, enclosure_margin};
@@ -36,10 +37,11 @@ pub struct SimOptions {
     pub acceptance: Acceptance,
     /// Keep the trajectories of this many runs.
     pub traces: usize,
-    /// Obstacles of a robots plan whose JSON does not list them.
+    /// Obstacles of a robots plan or navigation (their JSON does not list
+    /// them).
     pub obstacles: Option<Vec<ConvexPolygon>>,
-    /// A predicted jamming range (from the friction library); `None` uses
-    /// the brute-force LP scan.
+    /// A jamming range to classify the push grasps by instead of the
+    /// friction library's prediction.
     pub jam_range: Option<JamRange>,
 }
 
@@ -94,10 +96,12 @@ pub enum Loaded {
     },
     /// `ics robots plan`.
     Robots(Box<RobotPlanInput>),
+    /// `ics robots navigate` or `ics robots follow`.
+    Navigation(Box<NavigationInput>),
 }
 
-/// Read the planner result `v` (its JSON); `obstacles` is used for a
-/// robots plan whose JSON does not list its obstacles.
+/// Read the planner result `v` (its JSON); `obstacles` are those of a
+/// robots plan or navigation (their JSON does not list them).
 pub fn load(
     v: &Value,
     obstacles: Option<Vec<ConvexPolygon>>,
@@ -118,10 +122,9 @@ pub fn load(
                 Loaded::InHand { part, params, plan }
             }
             Kind::RobotsPlan => Loaded::Robots(Box::new(input::robot_plan(v, obstacles)?)),
-            Kind::RobotsNavigate => return Err(InputError(
-                "`ics robots navigate` results are not supported yet (the command is not on main)"
-                    .into(),
-            )),
+            Kind::RobotsNavigate | Kind::RobotsFollow => {
+                Loaded::Navigation(Box::new(input::navigation(v, kind, obstacles)?))
+            }
         };
     Ok((kind, loaded))
 }
@@ -140,6 +143,7 @@ pub fn run(kind: Kind, l: &Loaded, o: &SimOptions, pf: ProgressFn) -> SimReport 
             Some(mu) if mu > 0.0 => push_grasps(p, mu, o, pf),
             _ => robots_plan(p, o, pf),
         },
+        Loaded::Navigation(p) => robots_navigation(p, o, pf),
     };
     r.input = kind.name().into();
     r.seconds = t.elapsed().as_secs_f64();
@@ -277,6 +281,7 @@ fn gripper_closing(
                 grasp: Some(*gi),
                 start: [start.0, start.1, start.2],
                 robot0: None,
+                robots_start: None,
                 position_error: c.position_error,
                 rotation_error: c.rotation_error,
                 region_margin: c.min_clearance,
@@ -390,6 +395,7 @@ fn in_hand(
                 grasp: None,
                 start: [s0.0, s0.1, s0.2],
                 robot0: None,
+                robots_start: None,
                 position_error: pe,
                 rotation_error: re,
                 region_margin: margin,
@@ -484,6 +490,7 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
                     pert.start_pose.theta,
                 ],
                 robot0: Some([pert.robot0.x, pert.robot0.y]),
+                robots_start: None,
                 position_error: pe,
                 rotation_error: re,
                 region_margin: r.min_cage_margin,
@@ -521,6 +528,84 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
     rep
 }
 
+fn robots_navigation(p: &NavigationInput, o: &SimOptions, pf: ProgressFn) -> SimReport {
+    use crate::navigation::{execute, nominal, perturb};
+    let jobs = seeds(o);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mu = o.friction.unwrap_or(0.0);
+    let acc = o.acceptance;
+    let out: Vec<_> = jobs
+        .par_iter()
+        .map(|&(i, seed)| {
+            let mut rng = SplitMix64::new(seed);
+            let pert = if i == 0 && o.replay.is_none() {
+                nominal(p)
+            } else {
+                perturb(p, &mut rng)
+            };
+            let every = if i < o.traces { 40 } else { 0 };
+            let r = execute(p, &o.settings, mu, &pert, every);
+            tick(pf, &done, jobs.len());
+            let pe = r
+                .waypoints
+                .iter()
+                .map(|w| w.position_error)
+                .fold(r.position_error, Real::max);
+            let re = r
+                .waypoints
+                .iter()
+                .map(|w| w.rotation_error)
+                .fold(r.rotation_error, Real::max);
+            let od = (!p.obstacles.is_empty()).then_some(r.min_obstacle_distance);
+            let q = pert.robots_start;
+            let rec = RunRecord {
+                run: i,
+                seed,
+                grasp: None,
+                start: [
+                    pert.start_pose.translation.x,
+                    pert.start_pose.translation.y,
+                    pert.start_pose.theta,
+                ],
+                robot0: Some([q[0].x, q[0].y]),
+                robots_start: Some(q.map(|c| [c.x, c.y])),
+                position_error: pe,
+                rotation_error: re,
+                region_margin: r.min_cage_margin,
+                obstacle_distance: od,
+                success: pe <= acc.position && re <= acc.rotation,
+                stayed: r.min_cage_margin >= -acc.region,
+                bottom_stable: None,
+                max_tilt: None,
+                push: None,
+                three_contact_theta: None,
+                final_theta: Some(r.final_pose.theta),
+                sim_seconds: r.sim_seconds,
+            };
+            let tr = (every > 0).then_some(Trace::Robots {
+                run: i,
+                points: r.trace,
+            });
+            (rec, tr, r.max_penetration)
+        })
+        .collect();
+    let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
+    let mut traces = Vec::new();
+    let mut records = Vec::new();
+    for (r, t, _) in out {
+        records.push(r);
+        traces.extend(t);
+    }
+    let mut rep = summarise(
+        Scenario::RobotsNavigation,
+        engine2(&o.settings, p.scale(), pen),
+        o,
+        records,
+    );
+    rep.traces = traces;
+    rep
+}
+
 /// The push of a robots plan: robot 0's first step, from its planning
 /// opening.
 pub fn push_setup(p: &RobotPlanInput) -> PushSetup {
@@ -546,13 +631,13 @@ fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions, pf: ProgressFn) -> 
             ]
         })
         .unwrap_or([th0 - 0.5, th0 + 0.5]);
-    let predicted = o.jam_range.clone().or_else(|| {
-        lp_jamming_range(&setup, mu, (range[1] - range[0]).max(0.1), 400).or(Some(JamRange {
-            lo: th0,
-            hi: th0,
-            source: "lp scan (ics-sim): no equilibrium away from θ₀".into(),
-        }))
-    });
+    let lp_scan = lp_jamming_range(&setup, mu, (range[1] - range[0]).max(0.1), 400);
+    let library = predicted_range(&setup, mu).ok().map(|x| x.0);
+    let predicted = o.jam_range.clone().or(library).or_else(|| lp_scan.clone());
+    let lp_scan_difference = match (&predicted, &lp_scan) {
+        (Some(a), Some(b)) => Some((a.lo - b.lo).abs().max((a.hi - b.hi).abs())),
+        _ => None,
+    };
     let mut q = p.grasp.robots();
     q[0] += setup.direction * setup.delta;
     let lines = p.grasp.lines;
@@ -599,6 +684,7 @@ fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions, pf: ProgressFn) -> 
                 grasp: None,
                 start: [start.translation.x, start.translation.y, start.theta],
                 robot0: Some([q[0].x, q[0].y]),
+                robots_start: None,
                 position_error: r.position_error,
                 rotation_error: r.rotation_error,
                 region_margin: r.min_cage_margin,
@@ -632,6 +718,8 @@ fn push_grasps(p: &RobotPlanInput, mu: Real, o: &SimOptions, pf: ProgressFn) -> 
     let table = JamTable {
         friction: mu,
         predicted: predicted.clone(),
+        lp_scan,
+        lp_scan_difference,
         started_inside: si,
         started_inside_jammed: sij,
         started_outside: out.len() - si,

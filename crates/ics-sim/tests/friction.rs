@@ -4,7 +4,9 @@
 use ics_core::math::{Pose2, Real};
 use ics_robots::{analyze_cage, immobilizing_grasp};
 use ics_sim::closing::Acceptance;
-use ics_sim::friction::{equilibrium_possible, lp_jamming_range, push, PushOutcome, PushSetup};
+use ics_sim::friction::{
+    equilibrium_possible, lp_jamming_range, predicted_range, push, PushOutcome, PushSetup,
+};
 use ics_sim::robots::cage_slice;
 use ics_sim::EngineSettings;
 
@@ -88,4 +90,68 @@ fn pushes_immobilize_without_friction_and_jam_inside_the_range_with_it() {
         }
     }
     assert!(jams > 0, "μ = 0.3 jams some pushes of the symmetric grasp");
+}
+
+/// A push setup on `poly` with the polygon immobilized at `pose` (not the
+/// identity, so that the frame change to the friction library's polygon
+/// frame is exercised).
+fn setup_at(
+    poly: &ics_core::geometry::ConvexPolygon,
+    edges: [usize; 3],
+    radius: Real,
+    pose: Pose2,
+) -> Option<PushSetup> {
+    let g0 = immobilizing_grasp(poly, radius, edges, Pose2::identity()).ok()?;
+    let a = analyze_cage(&g0, -g0.world_normal(0)).ok()?;
+    Some(PushSetup {
+        grasp: g0.at_pose(pose),
+        direction: pose.apply_vector(&a.direction),
+        delta: 0.8 * a.capture_delta,
+    })
+}
+
+#[test]
+fn the_friction_librarys_prediction_matches_the_lp_scan() {
+    // ics_friction::jamming_range (closed form for point robots, the
+    // quartic of §7.3.2 for discs) against the brute-force LP scan of
+    // ics-sim over the same push: two independent routes to [θ′, θ″].
+    let pose = Pose2::new(3.0, -2.0, 0.7);
+    let tri = ics_core::shapes::equilateral_triangle(1.0);
+    let pent = ics_core::shapes::irregular_pentagon(1.0);
+    let mut compared = 0;
+    for (poly, edges) in [(&tri, [0, 1, 2]), (&pent, [0, 2, 3]), (&pent, [1, 2, 4])] {
+        for radius in [0.0, 0.05, 0.15] {
+            let Some(s) = setup_at(poly, edges, radius, pose) else {
+                continue;
+            };
+            for mu in [0.1, 0.2, 0.36] {
+                let (lib, full) = predicted_range(&s, mu).unwrap();
+                let lp = lp_jamming_range(&s, mu, 1.5, 600).unwrap();
+                // A side that reaches the ICS range is cut there by the
+                // library, not by the scan.
+                if !full.saturated.cw {
+                    assert!(
+                        (lib.lo - lp.lo).abs() < 1e-5,
+                        "{edges:?} r {radius} μ {mu}: θ′ {} vs LP {} ({:?})",
+                        lib.lo,
+                        lp.lo,
+                        full.method
+                    );
+                    compared += 1;
+                }
+                if !full.saturated.ccw {
+                    assert!(
+                        (lib.hi - lp.hi).abs() < 1e-5,
+                        "{edges:?} r {radius} μ {mu}: θ″ {} vs LP {} ({:?})",
+                        lib.hi,
+                        lp.hi,
+                        full.method
+                    );
+                    compared += 1;
+                }
+                assert!(lib.contains(pose.theta));
+            }
+        }
+    }
+    assert!(compared >= 30, "only {compared} unsaturated ends compared");
 }

@@ -5,6 +5,8 @@ use crate::{Bounds, Plot, Series, Style, Svg, PALETTE};
 use ics_core::math::{Point2, Pose2, Real};
 use ics_sim::closing::TracePoint;
 use ics_sim::gripper::PinSetting;
+use ics_core::geometry::ConvexPolygon;
+use ics_sim::navigation::NavigationInput;
 use ics_sim::robot_plan::RobotPlanInput;
 use ics_sim::sample::ics_slice;
 
@@ -108,20 +110,65 @@ pub fn gripper_sinusoid(s: &PinSetting, runs: &[&[TracePoint]], lift: Real, titl
     p.render(560.0, 380.0)
 }
 
-/// The robots: the obstacles, the planned immobilized poses (grey
-/// outlines), and for each run the path of the polygon's reference point
-/// and its final outline.
+/// Robots (ch. 5): the obstacles (grey), the planned immobilized poses
+/// (light outlines) and, per traced run, the path of the polygon's
+/// reference point, its final pose and the final robots.
 pub fn robots_paths(
     input: &RobotPlanInput,
     runs: &[&[(Pose2, [Point2; 3])]],
     title: &str,
 ) -> String {
-    let poly = &input.polygon;
-    let place = |p: &Pose2| -> Vec<Point2> { poly.vertices().iter().map(|v| p.apply(v)).collect() };
     let mut planned: Vec<Pose2> = vec![input.grasp.pose];
     planned.extend(input.steps.iter().filter_map(|s| s.pose_after));
+    paths(
+        &input.polygon,
+        input.radius,
+        &planned,
+        &input.obstacles,
+        &[],
+        runs,
+        title,
+    )
+}
+
+/// Navigation and path following (ch. 6): the obstacles (grey), the
+/// polygon at the start of every group (light outlines), the capture discs
+/// at the path's first pose (dashed: the perturbed robots start anywhere in
+/// them) and, per traced run, the path of the polygon's reference point,
+/// its final pose and the final robots.
+pub fn navigation_paths(
+    input: &NavigationInput,
+    runs: &[&[(Pose2, [Point2; 3])]],
+    title: &str,
+) -> String {
+    let m = &input.micad;
+    let mut planned: Vec<Pose2> = input.groups.iter().map(|g| g.pose).collect();
+    planned.push(input.final_pose);
+    let p0 = input.path.at(0.0);
+    let discs: Vec<(Point2, Real)> = m.centers.iter().map(|c| (p0.apply(c), m.radius)).collect();
+    paths(
+        &m.polygon,
+        m.robot_radius,
+        &planned,
+        &input.obstacles,
+        &discs,
+        runs,
+        title,
+    )
+}
+
+fn paths(
+    poly: &ConvexPolygon,
+    radius: Real,
+    planned: &[Pose2],
+    obstacles: &[ConvexPolygon],
+    discs: &[(Point2, Real)],
+    runs: &[&[(Pose2, [Point2; 3])]],
+    title: &str,
+) -> String {
+    let place = |p: &Pose2| -> Vec<Point2> { poly.vertices().iter().map(|v| p.apply(v)).collect() };
     let mut pts: Vec<Point2> = planned.iter().flat_map(&place).collect();
-    for o in &input.obstacles {
+    for o in obstacles {
         pts.extend(o.vertices().iter().copied());
     }
     for r in runs {
@@ -130,11 +177,14 @@ pub fn robots_paths(
     let b = Bounds::around(pts, 0.08);
     let mut svg = Svg::new(b, 640.0);
     svg.set_title(title);
-    for o in &input.obstacles {
+    for o in obstacles {
         svg.polygon(o.vertices(), &Style::filled("#bbb", "#666", 1.0));
     }
-    for p in &planned {
+    for p in planned {
         svg.polygon(&place(p), &Style::stroke("#aaa", 0.6));
+    }
+    for (c, r) in discs {
+        svg.circle(*c, *r, &Style::stroke("#333", 0.8).dashed("2,2"));
     }
     for (i, r) in runs.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
@@ -143,7 +193,7 @@ pub fn robots_paths(
         if let Some((p, q)) = r.last() {
             svg.polygon(&place(p), &Style::stroke(c, 1.2));
             for c2 in q {
-                svg.circle(*c2, input.radius, &Style::stroke(c, 0.6).dashed("3,3"));
+                svg.circle(*c2, radius, &Style::stroke(c, 0.6).dashed("3,3"));
             }
         }
         if let Some(a) = path.first() {

@@ -9,6 +9,7 @@ use ics_core::math::{Pose2, Real};
 use ics_gripper::{enumerate_grasps, GripperParams, Pruning};
 use ics_robots::{plan, PlanOptions};
 use ics_sim::input::{grasp_settings, Kind};
+use ics_sim::navigation::NavigationInput;
 use ics_sim::report::SimReport;
 use ics_sim::robot_plan::RobotPlanInput;
 use ics_sim::run::{run, Loaded};
@@ -23,6 +24,9 @@ pub struct SimulateBench {
     /// Perturbed executions of the demo robot plan
     #[arg(long, default_value_t = 200)]
     pub robot_samples: usize,
+    /// Perturbed executions of the demo navigation among obstacles (ch. 6)
+    #[arg(long, default_value_t = 200)]
+    pub navigation_samples: usize,
     /// Push grasps per friction coefficient
     #[arg(long, default_value_t = 200)]
     pub push_samples: usize,
@@ -81,7 +85,8 @@ fn print_table(head: &[&str], rows: &[Vec<String>]) -> anyhow::Result<()> {
 }
 
 pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
-    if a.samples == 0 || a.robot_samples == 0 || a.push_samples == 0 {
+    if a.samples == 0 || a.robot_samples == 0 || a.navigation_samples == 0 || a.push_samples == 0
+    {
         bad_input!("sample counts must be positive");
     }
     let frictions: Vec<Real> = a
@@ -182,6 +187,46 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
             .iter()
             .map(|f| ("robots plan".to_string(), f.clone())),
     );
+    // The demo navigation (ics demo, ch. 6): the triangle among the walls
+    // of data/parts/obstacles.json.
+    let (obstacles, start, goal) = ics_robots::scenes::demo();
+    let set = ics_robots::clearance::ObstacleSet::new(obstacles.clone());
+    let nav = ics_robots::navigate::navigate(
+        &tri,
+        31.0,
+        &set,
+        start,
+        goal,
+        &ics_robots::navigate::NavigateOptions::default(),
+    )?;
+    let input = NavigationInput::from_navigation(&nav, &obstacles).map_err(anyhow::Error::msg)?;
+    let groups = input.groups.len();
+    let perturbable = input
+        .groups
+        .windows(2)
+        .filter(|w| w[0].discs_clear && w[1].discs_clear)
+        .count();
+    let l_nav = Loaded::Navigation(Box::new(input));
+    let bar = Progress::new(a.navigation_samples as u64, "navigation executions", quiet);
+    let r = run(
+        Kind::RobotsNavigate,
+        &l_nav,
+        &opts(a.navigation_samples),
+        &|n, _| bar.set(n as u64),
+    );
+    bar.finish();
+    rows.push(row(
+        &format!(
+            "robots navigate (demo, {groups} groups, {perturbable} perturbed), {} touched an obstacle",
+            r.touched_obstacle
+        ),
+        &r,
+    ));
+    failures.extend(
+        r.failures
+            .iter()
+            .map(|f| ("robots navigate".to_string(), f.clone())),
+    );
     crate::outln!("ics bench simulate (seed {}):", a.seed)?;
     print_table(&head, &rows)?;
     // The jam table.
@@ -204,9 +249,14 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
                 .as_ref()
                 .map(|p| format!("[{:.4}, {:.4}]", p.lo, p.hi))
                 .unwrap_or_else(|| "none".into());
+            let lp = t
+                .lp_scan_difference
+                .map(|d| format!("{d:.1e}"))
+                .unwrap_or_else(|| "none".into());
             jam_rows.push(vec![
                 format!("{mu}"),
                 range,
+                lp,
                 format!("{}/{}", t.started_inside_jammed, t.started_inside),
                 format!("{}/{}", t.started_outside_jammed, t.started_outside),
                 format!("{:.1}%", 100.0 * t.jammed_started_inside),
@@ -222,6 +272,7 @@ pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
         &[
             "μ",
             "predicted jam range (rad)",
+            "LP scan differs by",
             "jammed/started inside",
             "jammed/started outside",
             "jams that started inside",

@@ -1,6 +1,6 @@
 //! `ics simulate RESULT.json`: check a planner's result in a physics engine
 //! (rapier): gripper closings from V(δ*), whole in-hand plans, perturbed
-//! robot plans, push grasps with friction.
+//! robot plans and navigations, push grasps with friction.
 
 use crate::bad_input;
 use crate::error::InputError;
@@ -16,7 +16,7 @@ use std::path::PathBuf;
 /// Arguments of `ics simulate`.
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
-    /// The JSON printed by `ics grasp --with-ics`, `ics manipulate` or `ics robots plan`
+    /// The JSON printed by `ics grasp --with-ics`, `ics manipulate`, `ics robots plan`, `ics robots navigate` or `ics robots follow`
     pub result: PathBuf,
     /// Number of runs (random starts in the planned region; for plans the first run is the nominal one)
     #[arg(long, default_value_t = 200)]
@@ -31,7 +31,7 @@ pub struct SimulateArgs {
     /// Run only the run whose seed is given (from a report's `failures[k].seed`)
     #[arg(long, value_name = "SEED")]
     pub replay: Option<u64>,
-    /// Obstacles of a robots plan made with --obstacles (its JSON does not list them)
+    /// Obstacles of a robots plan or navigation made with --obstacles (their JSON does not list them)
     #[arg(long, value_name = "FILE")]
     pub obstacles: Option<PathBuf>,
     /// Print JSON (documented in docs/json.md)
@@ -106,25 +106,39 @@ fn pictures(l: &Loaded, r: &SimReport) -> Vec<(String, String)> {
             }
         }
         Loaded::Robots(p) => {
-            let runs: Vec<&[(ics_core::math::Pose2, [ics_core::math::Point2; 3])]> = r
-                .traces
-                .iter()
-                .filter_map(|t| match t {
-                    Trace::Robots { points, .. } => Some(points.as_slice()),
-                    _ => None,
-                })
-                .collect();
             out.push((
                 "robots-paths.svg".into(),
                 ics_viz::sim::robots_paths(
                     p,
-                    &runs,
+                    &robot_runs(r),
                     "simulated runs over the planned immobilized poses",
+                ),
+            ));
+        }
+        Loaded::Navigation(p) => {
+            out.push((
+                "navigation-paths.svg".into(),
+                ics_viz::sim::navigation_paths(
+                    p,
+                    &robot_runs(r),
+                    "simulated runs over the plan's poses (start discs dashed)",
                 ),
             ));
         }
     }
     out
+}
+
+type RobotTrace = [(ics_core::math::Pose2, [ics_core::math::Point2; 3])];
+
+fn robot_runs(r: &SimReport) -> Vec<&RobotTrace> {
+    r.traces
+        .iter()
+        .filter_map(|t| match t {
+            Trace::Robots { points, .. } => Some(points.as_slice()),
+            _ => None,
+        })
+        .collect()
 }
 
 fn print_text(r: &SimReport) -> anyhow::Result<()> {
@@ -179,6 +193,14 @@ fn print_text(r: &SimReport) -> anyhow::Result<()> {
                 p.lo,
                 p.hi,
                 p.source
+            )?;
+        }
+        if let (Some(l), Some(d)) = (&j.lp_scan, j.lp_scan_difference) {
+            crate::outln!(
+                "  brute-force LP scan of the same push [{:.4}, {:.4}] rad (ends differ by {:.1e})",
+                l.lo,
+                l.hi,
+                d
             )?;
         }
         crate::outln!("  μ = {}: started inside the range: {} runs, {} jammed; outside: {} runs, {} jammed; unfinished {}", j.friction, j.started_inside, j.started_inside_jammed, j.started_outside, j.started_outside_jammed, j.unfinished)?;

@@ -6,6 +6,7 @@ use ics_gripper::{enumerate_grasps, CaptureGraph, EdgeMethod, GripperParams, Pru
 use ics_robots::{plan, PlanOptions};
 use ics_sim::closing::TracePoint;
 use ics_sim::input::{graph_plan, grasp_settings, Kind};
+use ics_sim::navigation::NavigationInput;
 use ics_sim::report::{SimReport, Trace};
 use ics_sim::robot_plan::RobotPlanInput;
 use ics_sim::run::{run, Loaded};
@@ -139,6 +140,51 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         &ics_viz::sim::robots_paths(&input, &runs, "four executions of the demo plan"),
     )?;
     figs.push_str(&figure("simulate/robots-paths.svg", "the polygon's reference point during one nominal and three perturbed executions (robot 0 started anywhere in its capture triangle, every park anywhere its arc stays in I), over the planned immobilized poses (grey)"));
+    // The demo navigation among obstacles (ch. 6), nominal and perturbed.
+    let (obstacles, start, goal) = ics_robots::scenes::demo();
+    let set = ics_robots::clearance::ObstacleSet::new(obstacles.clone());
+    let nav = ics_robots::navigate::navigate(
+        &tri,
+        31.0,
+        &set,
+        start,
+        goal,
+        &ics_robots::navigate::NavigateOptions::default(),
+    )?;
+    let ninput = NavigationInput::from_navigation(&nav, &obstacles).map_err(anyhow::Error::msg)?;
+    let groups = ninput.groups.len();
+    let ln = Loaded::Navigation(Box::new(ninput.clone()));
+    let np = run(
+        Kind::RobotsNavigate,
+        &ln,
+        &SimOptions {
+            samples: 2,
+            traces: 2,
+            ..Default::default()
+        },
+        &quiet,
+    );
+    r.write_doc("simulate/navigation.json", "simulate", &np)?;
+    rows.push(summary(
+        &format!(
+            "robots navigate among obstacles, {groups} groups (1 nominal + 1 perturbed; {} touched an obstacle)",
+            np.touched_obstacle
+        ),
+        &np,
+    ));
+    let nruns: Vec<&[(Pose2, [ics_core::math::Point2; 3])]> = np
+        .traces
+        .iter()
+        .filter_map(|t| match t {
+            Trace::Robots { points, .. } => Some(points.as_slice()),
+            _ => None,
+        })
+        .collect();
+    r.write(
+        "simulate/navigation-paths.svg",
+        &ics_viz::sim::navigation_paths(&ninput, &nruns, "two executions of the demo navigation"),
+    )?;
+    figs.push_str(&figure("simulate/navigation-paths.svg", "the polygon's reference point during the nominal and one perturbed execution of the demo navigation (ch. 6): the perturbed robots start anywhere in their capture discs (dashed) and end every group anywhere in the lens of their two discs; grey: the obstacles and the polygon at the start of every group"));
     // Push grasps with friction.
     let mu: Real = 0.3;
     let f = run(
@@ -180,17 +226,23 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         );
     }
     let html = format!(
-        "<p><code>ics simulate RESULT.json</code> replays a planner's result in rapier (rapier3d for the gripper, rapier2d for the robots): pins, plates and robots are kinematic bodies that follow the plan, the part is dynamic, contacts are frictionless unless <code>--friction</code> is given, and everything moves quasi-statically (docs/theory.md, \"Physics checks\"). Starts are drawn uniformly from the planned region itself. Small runs here; <code>ics bench simulate</code> runs the full counts of docs/results.md.</p>\n{}\n{}\n<h3>Push grasps with friction (ch. 7)</h3><p>Robots 1 and 2 fixed, robot 0 pushed along its line by a bounded force from its planning opening; a run jams when robot 0 stalls with the triangle away from the immobilizing pose. Starts alternate inside and outside the predicted range. JSON: <a href=\"simulate/gripper.json\">gripper</a>, <a href=\"simulate/in-hand.json\">in-hand</a>, <a href=\"simulate/robots.json\">robots</a>, <a href=\"simulate/push-friction.json\">push grasps</a>.</p>{}",
+        "<p><code>ics simulate RESULT.json</code> replays a planner's result in rapier (rapier3d for the gripper, rapier2d for the robots): pins, plates and robots are kinematic bodies that follow the plan, the part is dynamic, contacts are frictionless unless <code>--friction</code> is given, and everything moves quasi-statically (docs/theory.md, \"Physics checks\"). Starts are drawn uniformly from the planned region itself. Small runs here; <code>ics bench simulate</code> runs the full counts of docs/results.md.</p>\n{}\n{}\n<h3>Push grasps with friction (ch. 7)</h3><p>Robots 1 and 2 fixed, robot 0 pushed along its line by a bounded force from its planning opening; a run jams when robot 0 stalls with the triangle away from the immobilizing pose. Starts alternate inside and outside the predicted range. JSON: <a href=\"simulate/gripper.json\">gripper</a>, <a href=\"simulate/in-hand.json\">in-hand</a>, <a href=\"simulate/robots.json\">robots</a>, <a href=\"simulate/navigation.json\">navigation</a>, <a href=\"simulate/push-friction.json\">push grasps</a>.</p>{}",
         table(&["scenario", "runs", "at the planned pose", "left the region", "position error max / L", "rotation error max (rad)", "s"], &rows),
         figs,
         jam
     );
-    if g.success_rate < 0.9 || h.success_rate < 1.0 || rp.success_rate < 1.0 {
+    if g.success_rate < 0.9
+        || h.success_rate < 1.0
+        || rp.success_rate < 1.0
+        || np.success_rate < 1.0
+        || np.touched_obstacle > 0
+    {
         anyhow::bail!(
-            "simulate demo: a planned motion failed in the physics engine ({:.2}, {:.2}, {:.2})",
+            "simulate demo: a planned motion failed in the physics engine ({:.2}, {:.2}, {:.2}, {:.2})",
             g.success_rate,
             h.success_rate,
-            rp.success_rate
+            rp.success_rate,
+            np.success_rate
         );
     }
     r.add(Section {
