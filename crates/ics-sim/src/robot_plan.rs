@@ -34,6 +34,26 @@ pub struct RobotPlanInput {
     pub obstacles: Vec<ConvexPolygon>,
 }
 
+impl RobotPlanInput {
+    /// The input of a plan computed in-process (tests, demo, bench).
+    pub fn from_plan(
+        polygon: &ConvexPolygon,
+        p: &ics_robots::RobotPlan,
+        obstacles: &[ConvexPolygon],
+    ) -> Self {
+        RobotPlanInput {
+            polygon: polygon.clone(),
+            radius: p.grasp.robot_radius,
+            grasp: p.grasp.clone(),
+            caps: p.capabilities.clone(),
+            robots_start: p.robots_start,
+            steps: p.steps.clone(),
+            final_pose: p.final_pose,
+            obstacles: obstacles.to_vec(),
+        }
+    }
+}
+
 /// Where a perturbed execution starts and parks.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Perturbation {
