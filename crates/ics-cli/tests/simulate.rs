@@ -222,7 +222,10 @@ fn robots_navigate_perturbed_executions_reach_the_goal_clear_of_the_obstacles() 
         assert_eq!(r["robots_start"].as_array().unwrap().len(), 3);
     }
     // The perturbed run did not start where the plan does.
-    assert_ne!(v["records"][0]["robots_start"], v["records"][1]["robots_start"]);
+    assert_ne!(
+        v["records"][0]["robots_start"],
+        v["records"][1]["robots_start"]
+    );
     assert!(d.join("navigation-paths.svg").is_file());
     // Its seed replays it exactly.
     let seed = v["records"][1]["seed"].as_u64().unwrap().to_string();
@@ -236,7 +239,10 @@ fn robots_navigate_perturbed_executions_reach_the_goal_clear_of_the_obstacles() 
         ],
     );
     assert_eq!(r["records"][0]["start"], v["records"][1]["start"]);
-    assert_eq!(r["records"][0]["position_error"], v["records"][1]["position_error"]);
+    assert_eq!(
+        r["records"][0]["position_error"],
+        v["records"][1]["position_error"]
+    );
 }
 
 #[test]

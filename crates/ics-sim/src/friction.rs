@@ -177,8 +177,9 @@ pub fn predicted_range(
 ) -> Result<(JamRange, ics_friction::JammingRange), ics_friction::FrictionError> {
     let g = &s.grasp;
     let push = rotate(&-s.direction, -g.pose.theta);
-    let mut setting = ics_friction::JammingSetting::new(&g.polygon, g.edges, g.robot_radius, mu.atan())?
-        .with_direction(push.y.atan2(push.x));
+    let mut setting =
+        ics_friction::JammingSetting::new(&g.polygon, g.edges, g.robot_radius, mu.atan())?
+            .with_direction(push.y.atan2(push.x));
     setting.robots = g.contacts;
     let r = ics_friction::jamming_range(&setting)?;
     let th0 = g.pose.theta;

@@ -279,16 +279,15 @@ pub fn perturb(input: &NavigationInput, rng: &mut SplitMix64) -> NavPerturbation
         if !(g[k].discs_clear && g[k + 1].discs_clear) {
             continue;
         }
-        let ends: Option<Vec<Point2>> = (0..3)
-            .map(|i| {
-                let a = g[k].pose.apply(&m.centers[i]);
-                let b = g[k].next.apply(&m.centers[i]);
-                in_lens(&a, &b, rho, rng)
-            })
-            .collect();
-        if let Some(e) = ends {
-            targets.push((k, [e[0], e[1], e[2]]));
-        }
+        // The follow planner takes the largest δ for which the lens is
+        // not empty, so a robot's lens is often a single point (its two
+        // discs touch): that robot keeps its planned end.
+        let ends: [Point2; 3] = std::array::from_fn(|i| {
+            let a = g[k].pose.apply(&m.centers[i]);
+            let b = g[k].next.apply(&m.centers[i]);
+            in_lens(&a, &b, rho, rng).unwrap_or(g[k].to[i])
+        });
+        targets.push((k, ends));
     }
     NavPerturbation {
         start_pose,

@@ -107,25 +107,24 @@ pub fn load(
     obstacles: Option<Vec<ConvexPolygon>>,
 ) -> Result<(Kind, Loaded), InputError> {
     let kind = input::detect(v)?;
-    let loaded =
-        match kind {
-            Kind::Grasp => {
-                let (part, params, settings) = input::grasps(v)?;
-                Loaded::Grasps {
-                    part,
-                    params,
-                    settings,
-                }
+    let loaded = match kind {
+        Kind::Grasp => {
+            let (part, params, settings) = input::grasps(v)?;
+            Loaded::Grasps {
+                part,
+                params,
+                settings,
             }
-            Kind::Manipulate => {
-                let (part, params, plan) = input::in_hand_plan(v)?;
-                Loaded::InHand { part, params, plan }
-            }
-            Kind::RobotsPlan => Loaded::Robots(Box::new(input::robot_plan(v, obstacles)?)),
-            Kind::RobotsNavigate | Kind::RobotsFollow => {
-                Loaded::Navigation(Box::new(input::navigation(v, kind, obstacles)?))
-            }
-        };
+        }
+        Kind::Manipulate => {
+            let (part, params, plan) = input::in_hand_plan(v)?;
+            Loaded::InHand { part, params, plan }
+        }
+        Kind::RobotsPlan => Loaded::Robots(Box::new(input::robot_plan(v, obstacles)?)),
+        Kind::RobotsNavigate | Kind::RobotsFollow => {
+            Loaded::Navigation(Box::new(input::navigation(v, kind, obstacles)?))
+        }
+    };
     Ok((kind, loaded))
 }
 

@@ -62,12 +62,18 @@ fn perturbations_stay_within_the_guarantees() {
             // Every perturbed end is in both discs of its robot, and only
             // where the discs are clear of the obstacles.
             assert_eq!(p.targets.len(), perturbable);
+            // (A robot whose two discs only touch keeps its planned end,
+            // the touching point.)
+            let tol = 1e-9 * m.radius;
+            let mut moved = 0;
             for (k, t) in &p.targets {
                 let g = &input.groups[*k];
                 assert!(g.discs_clear && input.groups[k + 1].discs_clear);
-                assert!(m.contains(&g.pose, t, 0.0));
-                assert!(m.contains(&g.next, t, 0.0));
+                assert!(m.contains(&g.pose, t, tol));
+                assert!(m.contains(&g.next, t, tol));
+                moved += (0..3).filter(|&i| (t[i] - g.to[i]).norm() > tol).count();
             }
+            assert!(moved > 0, "no group end was perturbed");
             // The starts are spread, not the plan's own.
             if input.groups[0].discs_clear {
                 assert!((p.robots_start[0] - input.robots_start[0]).norm() > 1e-6);

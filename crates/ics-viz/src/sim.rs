@@ -2,10 +2,10 @@
 //! runs over the planned region.
 
 use crate::{Bounds, Plot, Series, Style, Svg, PALETTE};
+use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{Point2, Pose2, Real};
 use ics_sim::closing::TracePoint;
 use ics_sim::gripper::PinSetting;
-use ics_core::geometry::ConvexPolygon;
 use ics_sim::navigation::NavigationInput;
 use ics_sim::robot_plan::RobotPlanInput;
 use ics_sim::sample::ics_slice;

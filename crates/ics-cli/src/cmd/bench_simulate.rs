@@ -85,8 +85,7 @@ fn print_table(head: &[&str], rows: &[Vec<String>]) -> anyhow::Result<()> {
 }
 
 pub fn simulate(a: SimulateBench) -> anyhow::Result<()> {
-    if a.samples == 0 || a.robot_samples == 0 || a.navigation_samples == 0 || a.push_samples == 0
-    {
+    if a.samples == 0 || a.robot_samples == 0 || a.navigation_samples == 0 || a.push_samples == 0 {
         bad_input!("sample counts must be positive");
     }
     let frictions: Vec<Real> = a

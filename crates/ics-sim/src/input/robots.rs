@@ -58,8 +58,8 @@ pub fn robot_plan(
     let r: PlanReport = typed(v, Kind::RobotsPlan)?;
     let polygon = polygon_of(&r.part)?;
     let radius = r.robots.robot_radius;
-    let grasp = immobilizing_grasp(&polygon, radius, r.edges, r.start)
-        .map_err(recomputing("the grasp"))?;
+    let grasp =
+        immobilizing_grasp(&polygon, radius, r.edges, r.start).map_err(recomputing("the grasp"))?;
     let Some(r0) = r.roles.first() else {
         return bad("roles: empty");
     };
@@ -126,7 +126,9 @@ pub fn navigation(
     let robots_start = robots3(&r.robots_start, "robots_start")?;
     let p0 = path.at(0.0);
     if (0..3).any(|i| (robots_start[i] - m.robots_at(&p0)[i]).norm() > tol) {
-        return bad("robots_start does not immobilize the path's first pose with the recomputed discs");
+        return bad(
+            "robots_start does not immobilize the path's first pose with the recomputed discs",
+        );
     }
     check_steps(&r.steps)?;
     let mut q = robots_start;
@@ -151,7 +153,9 @@ pub fn navigation(
     }
     let goal = path.at(path.length());
     if (0..3).any(|i| (q[i] - m.robots_at(&goal)[i]).norm() > tol) {
-        return bad("the last group does not end at the immobilizing points of the path's last pose");
+        return bad(
+            "the last group does not end at the immobilizing points of the path's last pose",
+        );
     }
     let obstacles = obstacles_for(r.counts.obstacles, extra)?;
     NavigationInput::new(m, path, robots_start, &r.steps, r.final_pose, obstacles)
