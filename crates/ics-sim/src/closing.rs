@@ -170,8 +170,9 @@ pub struct InHandStep {
     pub step: usize,
     /// `min_i C_i` of the new pins at their δ*, for the part where the
     /// previous step left it, divided by the part size: ≥ 0 when the part
-    /// is in the new node's maximum ICS region as planned.
-    pub entry_clearance: Real,
+    /// is in the new node's maximum ICS region as planned; `None` for the
+    /// start node (no pins are changed there).
+    pub entry_clearance: Option<Real>,
     /// The closing onto this node.
     pub closing: ClosingResult,
 }
@@ -220,7 +221,7 @@ pub fn run_in_hand(
     let r = finish(part, &w, first, d0, watch);
     out.push(InHandStep {
         step: 0,
-        entry_clearance: Real::INFINITY,
+        entry_clearance: None,
         closing: r,
     });
     for (k, pair) in plan.windows(2).enumerate() {
@@ -254,7 +255,7 @@ pub fn run_in_hand(
         r.steps = w.steps - t0.1;
         out.push(InHandStep {
             step: k + 1,
-            entry_clearance: entry,
+            entry_clearance: Some(entry),
             closing: r,
         });
     }

@@ -375,7 +375,11 @@ fn in_hand(
                 .fold(0.0, Real::max);
             let margin = steps
                 .iter()
-                .map(|s| s.closing.min_clearance.min(s.entry_clearance))
+                .map(|s| {
+                    s.closing
+                        .min_clearance
+                        .min(s.entry_clearance.unwrap_or(Real::INFINITY))
+                })
                 .fold(Real::INFINITY, Real::min);
             let pen = steps
                 .iter()
