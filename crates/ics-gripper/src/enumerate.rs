@@ -135,8 +135,31 @@ pub(crate) fn grasps_of_quadruple(
 ) -> (Vec<Grasp>, GraspCounts) {
     let scale = part.diameter().max(params.pitch);
     let tau = params.tol.length_at(scale);
-    let widen = 1e-6 * scale;
     let mut counts = GraspCounts::default();
+    let mut out = Vec::new();
+    for_each_candidate(part, q, params, pruning, |cells| {
+        counts.candidates += 1;
+        heights_for_positions(q, params, tau, cells, &mut out, &mut counts);
+    });
+    out.sort_by_key(|g| g.pins);
+    counts.grasps = out.len() as u64;
+    (out, counts)
+}
+
+/// Steps 2–3 of §4.3.2 for one quadruple: every pin-position triple
+/// (`[column, row]` of the three pins, pin 1 at the origin, two pins never
+/// in one hole, the triple fitting on the plate) that survives the pruning
+/// mode. Also the source of the pin triples of ICSU planning (§4.5), since
+/// the pruning does not depend on the pin heights.
+pub(crate) fn for_each_candidate(
+    part: &ConvexPolyhedron,
+    q: &Quadruple,
+    params: &GripperParams,
+    pruning: Pruning,
+    mut f: impl FnMut([[i64; 2]; 3]),
+) {
+    let scale = part.diameter().max(params.pitch);
+    let widen = 1e-6 * scale;
     let ranges: Option<[DistanceRange; 3]> = match pruning {
         Pruning::None => None,
         Pruning::Shells => {
@@ -148,7 +171,7 @@ pub(crate) fn grasps_of_quadruple(
             ])
         }
         Pruning::Full => match equilibrium_subfaces(q, 1e-7 * scale) {
-            None => return (Vec::new(), counts),
+            None => return,
             Some(s) => Some([
                 polygon_polygon_distance_range2(&s[0], &s[1]).widened(widen),
                 polygon_polygon_distance_range2(&s[0], &s[2]).widened(widen),
@@ -162,7 +185,6 @@ pub(crate) fn grasps_of_quadruple(
         spacing: [params.pitch, params.pitch],
         origin: [0.0, 0.0],
     };
-    let mut out = Vec::new();
     let mut pin2s: Vec<[i64; 2]> = Vec::new();
     match &ranges {
         None => {
@@ -219,13 +241,9 @@ pub(crate) fn grasps_of_quadruple(
             if span(0) > r || span(1) > r {
                 continue;
             }
-            counts.candidates += 1;
-            heights_for_positions(q, params, tau, [[0, 0], p2, p3], &mut out, &mut counts);
+            f([[0, 0], p2, p3]);
         }
     }
-    out.sort_by_key(|g| g.pins);
-    counts.grasps = out.len() as u64;
-    (out, counts)
 }
 
 fn rot2(t: Real) -> Matrix2 {

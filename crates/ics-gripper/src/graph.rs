@@ -10,6 +10,7 @@
 //! lowest heights (the lowest pin at height index 0).
 
 use crate::dominance::{dominance_pairs_with, DominanceScratch};
+use crate::exact::{ExactModel, ExactOpening, IcsModel};
 use crate::grasp::Grasp;
 use crate::ics::GraspIcs;
 use crate::params::GripperParams;
@@ -77,8 +78,12 @@ pub struct CaptureGraph {
     pub params: GripperParams,
     /// The grasps (prototypes with heights), pin 1 at the origin.
     pub grasps: Vec<Grasp>,
-    /// Their ICS regions.
+    /// Their ICS regions (with the model's opening as `delta_star`).
     pub ics: Vec<GraspIcs>,
+    /// The model of the regions.
+    pub model: IcsModel,
+    /// The exact model's analysis of each grasp (empty for the thesis model).
+    pub openings: Vec<ExactOpening>,
     /// The nodes.
     pub nodes: Vec<Node>,
     offsets: Vec<usize>,
@@ -113,13 +118,40 @@ impl CaptureGraph {
         params: &GripperParams,
         grasps: &[Grasp],
         method: EdgeMethod,
+        model: IcsModel,
     ) -> Self {
         let t0 = Instant::now();
-        let pairs: Vec<(Grasp, GraspIcs)> = grasps
+        let exact = match model {
+            IcsModel::Thesis => None,
+            IcsModel::Exact => ExactModel::new(part, params),
+        };
+        type Item = (Grasp, GraspIcs, Option<ExactOpening>);
+        let items: Vec<Item> = grasps
             .par_iter()
-            .filter_map(|g| GraspIcs::new(part, g, params).map(|i| (g.clone(), i)))
+            .filter_map(|g| {
+                let q = crate::sinusoid::grasp_quadruple(part, g, params)?;
+                let ics = GraspIcs::from_quadruple(&q, g, params)?;
+                match &exact {
+                    None => Some((g.clone(), ics, None)),
+                    Some(m) => {
+                        let pos = g.pins.map(|p| {
+                            [p[0] as Real * params.pitch, p[1] as Real * params.pitch]
+                        });
+                        let h = g.pins.map(|p| p[2] as Real * params.height_step);
+                        let o = m.opening(&q, &pos, &h, &ics);
+                        Some((g.clone(), ics.with_opening(o.certified), Some(o)))
+                    }
+                }
+            })
             .collect();
-        let (grasps, ics): (Vec<Grasp>, Vec<GraspIcs>) = pairs.into_iter().unzip();
+        let mut grasps = Vec::with_capacity(items.len());
+        let mut ics = Vec::with_capacity(items.len());
+        let mut openings = Vec::new();
+        for (g, i, o) in items {
+            grasps.push(g);
+            ics.push(i);
+            openings.extend(o);
+        }
         let ics_seconds = t0.elapsed().as_secs_f64();
         let k = params.grid as i64;
         let h = params.heights as i64;
@@ -149,6 +181,8 @@ impl CaptureGraph {
             params: *params,
             grasps,
             ics,
+            model: if exact.is_some() { model } else { IcsModel::Thesis },
+            openings,
             nodes,
             offsets: Vec::new(),
             targets: Vec::new(),

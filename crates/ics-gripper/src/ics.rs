@@ -140,6 +140,9 @@ pub struct GraspIcs {
     pub delta0: Real,
     /// δ*: `V(δ)` is inescapable for every δ in `[δ₀, δ*]`.
     pub delta_star: Real,
+    /// The thesis model's δ* (Lemma 2); equal to `delta_star` unless the
+    /// opening was replaced ([`GraspIcs::with_opening`]).
+    pub thesis_delta_star: Real,
     /// The orientation range `[θ', θ'']` at δ* (absolute angles; the full
     /// circle `[θ₀ − π, θ₀ + π]` when δ* ≥ δ_max).
     pub theta_range: (Real, Real),
@@ -165,28 +168,16 @@ impl GraspIcs {
             ]
         });
         let h = [0, 1, 2].map(|i| g.pins[i][2] as Real * params.height_step);
-        let sinusoid = ContactSinusoid::new(q, &pos, &h);
-        let lines = [0, 1, 2].map(|i| {
-            let p = &q.pins[i];
-            PinLine {
-                q: pos[i],
-                alpha: p.alpha,
-                d: p.d,
-                e: p.d * (p.c + h[i]),
-            }
-        });
-        let faces = [0, 1, 2].map(|i| q.pins[i].halfplanes.clone());
-        let mut critical = Vec::new();
-        for i in 0..3 {
-            for j in 0..3 {
-                if i == j {
-                    continue;
-                }
-                for (k, hp) in faces[i].iter().enumerate() {
-                    critical.push(critical_sinusoid(&lines, i, j, k, hp));
-                }
-            }
-        }
+        Self::from_pins(q, &pos, &h)
+    }
+
+    /// The maximum ICS (thesis model, Lemma 2) of the pins at plate
+    /// positions `pos` (world units, pin 1 usually at the origin) with tip
+    /// offsets `h` (lengths: the tip of pin `i` is at `δ − h_i`), which need
+    /// not be multiples of the height step (§4.5). `None` when no critical
+    /// configuration is found (numerical failure).
+    pub fn from_pins(q: &Quadruple, pos: &[[Real; 2]; 3], h: &[Real; 3]) -> Option<Self> {
+        let (lines, faces, sinusoid, critical) = pin_geometry(q, pos, h);
         let theta0 = sinusoid.theta0();
         let delta0 = sinusoid.delta0();
         let (delta_star, event) = first_critical(&sinusoid, &critical)?;
@@ -202,9 +193,23 @@ impl GraspIcs {
             theta0,
             delta0,
             delta_star,
+            thesis_delta_star: delta_star,
             theta_range,
             event,
         })
+    }
+
+    /// The same region with the jaw opening set to `delta` (≥ δ₀): the
+    /// orientation range is recomputed for it. Used by the exact model
+    /// ([`crate::exact`]), whose certified opening is at least the thesis's.
+    pub fn with_opening(&self, delta: Real) -> Self {
+        let mut out = self.clone();
+        out.delta_star = delta.max(self.delta0);
+        out.theta_range = self
+            .sinusoid
+            .orientation_range(out.delta_star)
+            .unwrap_or((self.theta0 - PI, self.theta0 + PI));
+        out
     }
 
     /// The orientation range at jaw separation δ (absolute), or `None`
@@ -279,6 +284,43 @@ impl GraspIcs {
             })
         })
     }
+}
+
+/// The lines, face half-planes, contact sinusoid and critical sinusoids of
+/// pins at `pos` with tip offsets `h` (§4.4.1.2–4.4.1.3).
+pub(crate) fn pin_geometry(
+    q: &Quadruple,
+    pos: &[[Real; 2]; 3],
+    h: &[Real; 3],
+) -> (
+    [PinLine; 3],
+    [Vec<HalfPlane2>; 3],
+    ContactSinusoid,
+    Vec<CriticalSinusoid>,
+) {
+    let sinusoid = ContactSinusoid::new(q, pos, h);
+    let lines = [0, 1, 2].map(|i| {
+        let p = &q.pins[i];
+        PinLine {
+            q: pos[i],
+            alpha: p.alpha,
+            d: p.d,
+            e: p.d * (p.c + h[i]),
+        }
+    });
+    let faces = [0, 1, 2].map(|i| q.pins[i].halfplanes.clone());
+    let mut critical = Vec::new();
+    for i in 0..3 {
+        for j in 0..3 {
+            if i == j {
+                continue;
+            }
+            for (k, hp) in faces[i].iter().enumerate() {
+                critical.push(critical_sinusoid(&lines, i, j, k, hp));
+            }
+        }
+    }
+    (lines, faces, sinusoid, critical)
 }
 
 /// σ for vertex `L_i ∩ L_j` against edge constraint `hp` of face `i`.

@@ -28,25 +28,33 @@
 //! assert!(out.grasps.iter().all(|g| g.immobility_margin > 0.0));
 //! ```
 
+mod caged;
 mod dominance;
 mod enumerate;
 mod error;
+mod exact;
 mod frame;
 mod graph;
 mod grasp;
 mod ics;
+mod icsu;
 mod params;
 mod prune;
+mod reach;
 mod sinusoid;
 mod verify;
 
+pub use caged::{CageTriple, CAGE_SPREAD};
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
 pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
 pub use error::GripperError;
+pub use exact::{ExactModel, ExactOpening, GrownPart, IcsModel, DIRECTION_SPACING};
 pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
+pub use icsu::{Affine2, Capture, PieceHeights, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PinTriple};
 pub use params::{GripperParams, Pruning};
+pub use reach::{reach, strongly_connected_components, Digraph, ReachStats};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};
