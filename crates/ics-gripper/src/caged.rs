@@ -324,6 +324,30 @@ impl crate::icsu::IcsuGraph {
         cg.lines(&self.quadruples[cg.quadruple], &self.params)
     }
 
+    /// The exit of a caged move: the height sample of regular node `b`
+    /// (heights, reserved opening) whose region contains the squeezed
+    /// region of cage `c` placed as node `cage_node`.
+    pub fn cage_exit(&self, c: usize, cage_node: usize, b: usize) -> Option<(Point2, Real)> {
+        let cg = &self.cages[c];
+        let lines = self.cage_lines(c);
+        let tb = &self.triples[self.nodes[b].triple as usize];
+        let qb = &self.quadruples[tb.quadruple];
+        let posb = cells_pos(&tb.cells, &self.params);
+        let d = self.shift(cage_node) - self.shift(b);
+        let tol = 1e-9 * self.params.pitch;
+        for smp in &tb.samples {
+            let bl = pin_geometry(qb, &posb, &[0.0, smp.eta.x, smp.eta.y]).0;
+            let opening = self.reserve(smp.offset - tb.amplitude, smp.opening);
+            let b_half = half_width(tb.amplitude, opening - (smp.offset - tb.amplitude));
+            if let Some(cont) = Containment::new(cg, &lines, &bl, tb.theta0, b_half, opening) {
+                if cont.holds(d, tol) {
+                    return Some((smp.eta, opening));
+                }
+            }
+        }
+        None
+    }
+
     /// The halves of caged moves: triple → cage (the immobilized part lies
     /// in the cage at its upper opening) and cage → triple (the squeezed
     /// cage's region lies in the maximum ICS of a height sample).
@@ -362,14 +386,15 @@ impl crate::icsu::IcsuGraph {
                     let mut deltas: Vec<[i64; 2]> = Vec::new();
                     for smp in &ta.samples {
                         let bl = pin_geometry(qb, &posb, &[0.0, smp.eta.x, smp.eta.y]).0;
-                        let b_half = half_width(ta.amplitude, smp.opening - (smp.offset - ta.amplitude));
-                        let Some(cont) = Containment::new(cg, &lines, &bl, ta.theta0, b_half, smp.opening) else {
+                        let opening = self.reserve(smp.offset - ta.amplitude, smp.opening);
+                        let b_half = half_width(ta.amplitude, opening - (smp.offset - ta.amplitude));
+                        let Some(cont) = Containment::new(cg, &lines, &bl, ta.theta0, b_half, opening) else {
                             continue;
                         };
                         // Candidates: U's centre at θ₀ inside T_B (necessary).
                         let u = triangle(&lines, cg.low, cg.theta0);
                         let u0 = Point2::from((u[0].coords + u[1].coords + u[2].coords) / 3.0);
-                        let tb = triangle(&bl, smp.opening, cg.theta0);
+                        let tb = triangle(&bl, opening, cg.theta0);
                         let (mut x0, mut x1, mut y0, mut y1) =
                             (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY, Real::NEG_INFINITY);
                         for v in &tb {

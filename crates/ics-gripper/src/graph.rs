@@ -15,7 +15,7 @@ use crate::grasp::Grasp;
 use crate::ics::GraspIcs;
 use crate::params::GripperParams;
 use ics_core::geometry::ConvexPolyhedron;
-use ics_core::math::{Real, Vector2};
+use ics_core::math::{Pose2, Real, Vector2};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, VecDeque};
@@ -82,6 +82,9 @@ pub struct CaptureGraph {
     pub ics: Vec<GraspIcs>,
     /// The model of the regions.
     pub model: IcsModel,
+    /// The fraction of each opening span `δ* − δ₀` kept in reserve: the
+    /// regions used are `V(δ₀ + (1 − margin)(δ* − δ₀))`.
+    pub margin: Real,
     /// The exact model's analysis of each grasp (empty for the thesis model).
     pub openings: Vec<ExactOpening>,
     /// The nodes.
@@ -92,18 +95,44 @@ pub struct CaptureGraph {
     pub stats: GraphStats,
 }
 
-/// An object configuration: the object frame of the bottom face at
-/// `(x, y)` rotated by θ, with the bottom face on the plate.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// An object configuration (§4.4.1): the object frame of the bottom face
+/// (see [`crate::BottomFrame`]) placed on the plate by the planar pose
+/// `(x, y, θ)`, with the bottom face on the plate.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Config {
     /// The bottom face.
     pub bottom_face: usize,
+    /// The pose of the object frame on the plate.
+    pub pose: Pose2,
+}
+
+impl Config {
+    /// The configuration `(x, y, θ)` on `bottom_face`.
+    pub fn new(bottom_face: usize, x: Real, y: Real, theta: Real) -> Self {
+        Config {
+            bottom_face,
+            pose: Pose2::new(x, y, theta),
+        }
+    }
     /// x.
-    pub x: Real,
+    pub fn x(&self) -> Real {
+        self.pose.translation.x
+    }
     /// y.
-    pub y: Real,
+    pub fn y(&self) -> Real {
+        self.pose.translation.y
+    }
     /// θ.
-    pub theta: Real,
+    pub fn theta(&self) -> Real {
+        self.pose.theta
+    }
+    /// The part's pose (part coordinates → gripper frame) for the part
+    /// whose bottom-face frame is `frame`.
+    pub fn part_pose(&self, frame: &crate::BottomFrame) -> ics_core::math::Pose3 {
+        let rot = ics_core::math::rot_z(self.theta()) * frame.rotation;
+        let t = ics_core::math::Vector3::new(self.x(), self.y(), 0.0) - rot * frame.origin.coords;
+        ics_core::math::Pose3::new(rot, t)
+    }
 }
 
 fn span(v: [i64; 3]) -> (i64, i64) {
@@ -119,6 +148,7 @@ impl CaptureGraph {
         grasps: &[Grasp],
         method: EdgeMethod,
         model: IcsModel,
+        margin: Real,
     ) -> Self {
         let t0 = Instant::now();
         let exact = match model {
@@ -131,15 +161,19 @@ impl CaptureGraph {
             .filter_map(|g| {
                 let q = crate::sinusoid::grasp_quadruple(part, g, params)?;
                 let ics = GraspIcs::from_quadruple(&q, g, params)?;
+                let reserve = |i: GraspIcs| {
+                    let d = i.delta0 + (1.0 - margin) * (i.delta_star - i.delta0);
+                    i.with_opening(d)
+                };
                 match &exact {
-                    None => Some((g.clone(), ics, None)),
+                    None => Some((g.clone(), reserve(ics), None)),
                     Some(m) => {
                         let pos = g.pins.map(|p| {
                             [p[0] as Real * params.pitch, p[1] as Real * params.pitch]
                         });
                         let h = g.pins.map(|p| p[2] as Real * params.height_step);
                         let o = m.opening(&q, &pos, &h, &ics);
-                        Some((g.clone(), ics.with_opening(o.certified), Some(o)))
+                        Some((g.clone(), reserve(ics.with_opening(o.certified)), Some(o)))
                     }
                 }
             })
@@ -182,6 +216,7 @@ impl CaptureGraph {
             grasps,
             ics,
             model: if exact.is_some() { model } else { IcsModel::Thesis },
+            margin,
             openings,
             nodes,
             offsets: Vec::new(),
@@ -238,12 +273,12 @@ impl CaptureGraph {
     pub fn config(&self, n: usize) -> Config {
         let nd = self.nodes[n];
         let g = &self.grasps[nd.grasp as usize];
-        Config {
-            bottom_face: g.bottom_face,
-            x: g.object_xy[0] + nd.cell[0] as Real * self.params.pitch,
-            y: g.object_xy[1] + nd.cell[1] as Real * self.params.pitch,
-            theta: g.theta,
-        }
+        Config::new(
+            g.bottom_face,
+            g.object_xy[0] + nd.cell[0] as Real * self.params.pitch,
+            g.object_xy[1] + nd.cell[1] as Real * self.params.pitch,
+            g.theta,
+        )
     }
     /// The jaw separation δ₀ that immobilizes the object at the node.
     pub fn delta0(&self, n: usize) -> Real {
@@ -288,12 +323,12 @@ impl CaptureGraph {
             return false;
         }
         let ics = &self.ics[nb.grasp as usize];
-        if ics.in_range(c.theta).is_none() {
+        if ics.in_range(c.theta()).is_none() {
             return false;
         }
-        let (u, base) = triangle_base(ics, c.theta);
+        let (u, base) = triangle_base(ics, c.theta());
         let sh = Vector2::new(nb.cell[0] as Real, nb.cell[1] as Real) * self.params.pitch;
-        let p = Vector2::new(c.x, c.y);
+        let p = Vector2::new(c.x(), c.y());
         (0..3).all(|k| u[k].dot(&p) >= base[k] + u[k].dot(&sh))
     }
 
@@ -312,8 +347,8 @@ impl CaptureGraph {
             .min_by(|&a, &b| {
                 let d = |n: usize| {
                     let c = self.config(n);
-                    let dt = ics_core::math::wrap_angle(c.theta - theta);
-                    (c.x - x).powi(2) + (c.y - y).powi(2) + (radius * dt).powi(2)
+                    let dt = ics_core::math::wrap_angle(c.theta() - theta);
+                    (c.x() - x).powi(2) + (c.y() - y).powi(2) + (radius * dt).powi(2)
                 };
                 d(a).total_cmp(&d(b))
                     .then(self.delta0(a).total_cmp(&self.delta0(b)))

@@ -204,6 +204,10 @@ impl TripleGeometry {
     }
 }
 
+/// The fraction of a triple's largest span below which heights are not
+/// used to move the part ([`PinTriple::robust`]).
+pub const ROBUST: Real = 0.25;
+
 /// One pin triple with continuous heights (§4.5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PinTriple {
@@ -227,7 +231,13 @@ pub struct PinTriple {
     pub admissible: Vec<HalfPlane2>,
     /// `P(θ₀)`: the immobilizing relative heights (counter-clockwise).
     pub heights: Vec<Point2>,
-    /// Its image `Q`: the immobilizing `(x, y)` at θ₀ (pin 1 at the origin).
+    /// The *robust* immobilizing heights: those of `heights` whose thesis
+    /// span is at least [`ROBUST`] × `span_max` (counter-clockwise). The
+    /// part is moved within a triple only through them, so that every step
+    /// of a translation advances by a bounded amount.
+    pub robust: Vec<Point2>,
+    /// The image `Q` of `robust`: the immobilizing `(x, y)` at θ₀ used as
+    /// the triple's configurations (pin 1 at the origin, counter-clockwise).
     pub configs: Vec<Point2>,
     /// The largest opening span `δ* − δ₀` over the immobilizing heights
     /// (capped at 2A, where the orientation range is the whole circle).
@@ -332,6 +342,7 @@ impl PinTriple {
             critical,
             admissible,
             heights: Vec::new(),
+            robust: Vec::new(),
             configs: Vec::new(),
             span_max: 0.0,
             half_range: 0.0,
@@ -345,8 +356,6 @@ impl PinTriple {
         if polygon_area(&heights) <= 1e-12 * (1.0 + stroke * stroke) {
             return None;
         }
-        let (x0, x1) = t.contact_map(q, &pos, theta0)?;
-        t.configs = heights.iter().map(|e| x0 + x1 * e.coords).collect();
         t.heights = heights;
         // Largest span with a non-empty P(D), D ≤ 2A, by bisection.
         let nonempty = |d: Real| t.clip_span(&t.heights, d).len() >= 3;
@@ -365,9 +374,20 @@ impl PinTriple {
         }
         t.span_max = lo;
         t.half_range = arc_half_width(amplitude, hi.min(2.0 * amplitude).max(lo));
-        let c = Point2::from(t.heights.iter().fold(Vector2::zeros(), |a, p| a + p.coords) / t.heights.len() as Real);
+        t.robust = t.clip_span(&t.heights, ROBUST * t.span_max);
+        if t.robust.len() < 3 {
+            return None;
+        }
+        let (x0, x1) = t.contact_map(q, &pos, theta0)?;
+        // Counter-clockwise whatever the sign of the map's determinant.
+        let mapped: Vec<Point2> = t.robust.iter().map(|e| x0 + x1 * e.coords).collect();
+        t.configs = convex_hull2(&mapped, 0.0);
+        if t.configs.len() < 3 {
+            return None;
+        }
+        let c = Point2::from(t.robust.iter().fold(Vector2::zeros(), |a, p| a + p.coords) / t.robust.len() as Real);
         let mut etas = vec![c];
-        etas.extend(t.heights.iter().map(|v| Point2::from((v.coords + c.coords) * 0.5)));
+        etas.extend(t.robust.iter().map(|v| Point2::from((v.coords + c.coords) * 0.5)));
         for eta in etas {
             if let Some(ics) = GraspIcs::from_pins(q, &pos, &[0.0, eta.x, eta.y]) {
                 t.samples.push(HeightSample {
@@ -417,14 +437,16 @@ impl PinTriple {
         p
     }
 
-    /// `P(θ)`: the relative heights whose maximum ICS contains orientation
-    /// θ (empty when none).
-    pub fn heights_at(&self, theta: Real) -> Vec<Point2> {
-        let d = self.span_needed(theta);
+    /// `P(θ)`: the relative heights whose maximum ICS, with the fraction
+    /// `margin` of its span kept in reserve, contains orientation θ (empty
+    /// when none).
+    pub fn heights_at(&self, theta: Real, margin: Real) -> Vec<Point2> {
+        let d = self.span_needed(theta) / (1.0 - margin);
         if d > self.span_max + 1e-12 {
             return Vec::new();
         }
-        self.clip_span(&self.heights, d)
+        // Within the robust heights, so that the part can move on.
+        self.clip_span(&self.robust, d)
     }
 
     /// The affine map η ↦ `(x, y)` of the three-contact configuration at
@@ -556,6 +578,9 @@ pub struct IcsuGraph {
     pub(crate) shifts: Vec<([i64; 2], [i64; 2])>,
     /// The model of the regions of the height samples.
     pub model: crate::exact::IcsModel,
+    /// The fraction of every opening span kept in reserve (as in
+    /// [`crate::CaptureGraph::margin`]).
+    pub margin: Real,
     /// Switches.
     pub graph: Digraph,
     /// Sizes and timings.
@@ -583,6 +608,7 @@ impl IcsuGraph {
         part: &ConvexPolyhedron,
         params: &GripperParams,
         model: crate::exact::IcsModel,
+        margin: Real,
         cages: bool,
     ) -> Self {
         let t0 = Instant::now();
@@ -682,6 +708,7 @@ impl IcsuGraph {
             first_node,
             shifts,
             model: if exact.is_some() { model } else { crate::exact::IcsModel::Thesis },
+            margin,
             graph: Digraph::default(),
             stats: IcsuStats::default(),
         };
@@ -737,14 +764,14 @@ impl IcsuGraph {
     /// `P_xy^B(θ)` of triple `b` (pin 1 at the origin), with its heights.
     pub fn region_at(&self, b: usize, theta: Real) -> Option<(Vec<Point2>, Vec<Point2>)> {
         let tb = &self.triples[b];
-        let hs = tb.heights_at(theta);
+        let hs = tb.heights_at(theta, self.margin);
         if hs.len() < 3 {
             return None;
         }
         let q = &self.quadruples[tb.quadruple];
         let (x0, x1) = tb.contact_map(q, &self.pos(b), theta)?;
-        let xy = hs.iter().map(|e| x0 + x1 * e.coords).collect();
-        Some((hs, xy))
+        let xy: Vec<Point2> = hs.iter().map(|e| x0 + x1 * e.coords).collect();
+        Some((hs, convex_hull2(&xy, 0.0)))
     }
 
     /// The capture pieces of triple `b` at orientation θ (pin 1 at the
@@ -762,16 +789,17 @@ impl IcsuGraph {
         let q = &self.quadruples[tb.quadruple];
         let pos = self.pos(b);
         for s in &tb.samples {
-            let span = s.opening - (s.offset - tb.amplitude);
+            let opening = self.reserve(s.offset - tb.amplitude, s.opening);
+            let span = opening - (s.offset - tb.amplitude);
             if tb.span_needed(theta) >= span {
                 continue;
             }
             let h = [0.0, s.eta.x, s.eta.y];
             let lines = crate::ics::pin_geometry(q, &pos, &h).0;
-            let v = triangle_vertices(&lines, s.opening, theta);
+            let v = triangle_vertices(&lines, opening, theta);
             let tri = convex_hull2(&v, 1e-12);
             if tri.len() == 3 {
-                out.push((tri, PieceHeights::Fixed(s.eta, s.opening)));
+                out.push((tri, PieceHeights::Fixed(s.eta, opening)));
             }
         }
         out
@@ -897,6 +925,23 @@ impl IcsuGraph {
         GraspIcs::from_pins(q, &self.pos(self.nodes[n].triple as usize), &[0.0, eta.x, eta.y])
     }
 
+    /// The opening `δ₀ + (1 − margin)(δ − δ₀)` actually used for a region
+    /// of opening δ.
+    pub fn reserve(&self, delta0: Real, delta: Real) -> Real {
+        delta0 + (1.0 - self.margin) * (delta - delta0).max(0.0)
+    }
+
+    /// The region used for node `n` at heights `eta`: opening `delta` (as
+    /// given: already reserved), or the thesis's δ* with the reserve.
+    pub fn region(&self, n: usize, eta: &Point2, delta: Option<Real>) -> Option<GraspIcs> {
+        let ics = self.ics(n, eta)?;
+        let d = match delta {
+            Some(d) => d,
+            None => self.reserve(ics.delta0, ics.delta_star),
+        };
+        Some(ics.with_opening(d))
+    }
+
     /// The node's shift in world units.
     pub fn shift(&self, n: usize) -> Vector2 {
         let c = self.nodes[n].cell;
@@ -912,12 +957,9 @@ impl IcsuGraph {
 
     /// [`Self::captures`] at the opening `delta` (the thesis δ* when `None`).
     pub fn captures_at(&self, n: usize, eta: &Point2, delta: Option<Real>, config: &[Real; 3]) -> bool {
-        let Some(mut ics) = self.ics(n, eta) else {
+        let Some(ics) = self.region(n, eta, delta) else {
             return false;
         };
-        if let Some(d) = delta {
-            ics = ics.with_opening(d);
-        }
         let sh = self.shift(n);
         let Some(t) = ics.in_range(config[2]) else {
             return false;
@@ -939,9 +981,26 @@ impl IcsuGraph {
         Some([p.x, p.y, t.theta0])
     }
 
+    /// The relative heights at which node `n` immobilizes the part at the
+    /// world position `c` (orientation θ₀), `None` when they are not among
+    /// its robust heights (with a small tolerance).
+    pub fn heights_for(&self, n: usize, c: &Point2) -> Option<Point2> {
+        let ti = self.nodes[n].triple as usize;
+        let t = self.triples.get(ti)?;
+        let (x0, x1) = t.contact_map(&self.quadruples[t.quadruple], &self.pos(ti), t.theta0)?;
+        let eta = Point2::from(x1.try_inverse()? * (c - self.shift(n) - x0.coords).coords);
+        let scale = 1.0 + eta.coords.norm();
+        let m = t.robust.len();
+        let inside = (0..m).all(|k| {
+            let (a, b) = (t.robust[k], t.robust[(k + 1) % m]);
+            (b - a).perp(&(eta - a)) >= -1e-9 * scale * (b - a).norm()
+        });
+        inside.then_some(eta)
+    }
+
     /// A point of `Q` well inside (the centroid of its vertices).
     pub fn centre_heights(&self, n: usize) -> Point2 {
-        let h = &self.triples[self.nodes[n].triple as usize].heights;
+        let h = &self.triples[self.nodes[n].triple as usize].robust;
         Point2::from(h.iter().fold(Vector2::zeros(), |a, p| a + p.coords) / h.len() as Real)
     }
 
@@ -985,7 +1044,7 @@ impl IcsuGraph {
             if self.captures_at(b, &eta_b, opening, &config) {
                 let opening = match opening {
                     Some(d) => d,
-                    None => self.ics(b, &eta_b)?.delta_star,
+                    None => self.region(b, &eta_b, None)?.delta_star,
                 };
                 return Some((
                     eta_a,

@@ -39,14 +39,17 @@ mod grasp;
 mod ics;
 mod icsu;
 mod params;
+mod plan;
 mod prune;
 mod reach;
+mod report;
 mod sinusoid;
 mod verify;
 
 pub use caged::{CageTriple, CAGE_SPREAD};
+pub use icsu::HeightSample;
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
-pub use enumerate::{enumerate_grasps, GraspCounts, GraspSet};
+pub use enumerate::{enumerate_grasps, face_quadruples, for_each_grasp, GraspCounts, GraspSet};
 pub use error::GripperError;
 pub use exact::{ExactModel, ExactOpening, GrownPart, IcsModel, DIRECTION_SPACING};
 pub use frame::{BottomFrame, PinFace, Quadruple};
@@ -55,6 +58,11 @@ pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use icsu::{Affine2, Capture, PieceHeights, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PinTriple};
 pub use params::{GripperParams, Pruning};
+pub use plan::{
+    Endpoint, EndpointReport, ManipulationCounts, ManipulationOptions, ManipulationReport, PinSetting,
+    PlanPose, PlanStep, Planner, Planning, PlanningGraph, Request, RequestError, StepKind, DEFAULT_MARGIN,
+};
 pub use reach::{reach, strongly_connected_components, Digraph, ReachStats};
+pub use report::{GraspEntry, GraspIcsSummary, GraspReport};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};
 pub use verify::{verify_grasp, Verification};
