@@ -27,9 +27,9 @@
 //! rotating frame), checked in closed form, together with the inclusion of
 //! the orientation ranges.
 
-use crate::icsu::{cells_pos, Affine2, TripleGeometry};
 use crate::frame::Quadruple;
 use crate::ics::{pin_geometry, PinLine};
+use crate::icsu::{cells_pos, Affine2, TripleGeometry};
 use crate::params::GripperParams;
 use ics_core::geometry::{clip_polygon, polygon_from_halfplanes, HalfPlane2};
 use ics_core::math::{wrap_angle, Point2, Real, Vector2};
@@ -88,7 +88,12 @@ fn half_width(amplitude: Real, d: Real) -> Real {
 impl CageTriple {
     /// The cage of the pin positions `cells` on quadruple `q`, or `None`
     /// when no heights cage the part on any band above `D_lo`.
-    pub fn new(qi: usize, q: &Quadruple, cells: [[i64; 2]; 3], params: &GripperParams) -> Option<Self> {
+    pub fn new(
+        qi: usize,
+        q: &Quadruple,
+        cells: [[i64; 2]; 3],
+        params: &GripperParams,
+    ) -> Option<Self> {
         let pos = cells_pos(&cells, params);
         let geo = TripleGeometry::new(q, &pos, params)?;
         let a = geo.amplitude;
@@ -175,7 +180,8 @@ impl CageTriple {
         if p.len() < 3 {
             return None;
         }
-        let eta = Point2::from(p.iter().fold(Vector2::zeros(), |s, v| s + v.coords) / p.len() as Real);
+        let eta =
+            Point2::from(p.iter().fold(Vector2::zeros(), |s, v| s + v.coords) / p.len() as Real);
         let delta0 = geo.offset.eval(&eta) - a;
         Some(CageTriple {
             quadruple: qi,
@@ -193,7 +199,12 @@ impl CageTriple {
 
     /// The pin lines at the cage's heights (pin 1 at the origin).
     pub fn lines(&self, q: &Quadruple, params: &GripperParams) -> [PinLine; 3] {
-        pin_geometry(q, &cells_pos(&self.cells, params), &[0.0, self.eta.x, self.eta.y]).0
+        pin_geometry(
+            q,
+            &cells_pos(&self.cells, params),
+            &[0.0, self.eta.x, self.eta.y],
+        )
+        .0
     }
 
     /// Half-width of the orientation range at opening δ (π: whole circle).
@@ -249,7 +260,11 @@ pub(crate) fn triangle(lines: &[PinLine; 3], delta: Real, theta: Real) -> [Point
             (a.normal.x * b.offset - b.normal.x * a.offset) / det,
         )
     };
-    [meet(&hp[0], &hp[1]), meet(&hp[0], &hp[2]), meet(&hp[1], &hp[2])]
+    [
+        meet(&hp[0], &hp[1]),
+        meet(&hp[0], &hp[2]),
+        meet(&hp[1], &hp[2]),
+    ]
 }
 
 /// The containment test `U_C + Δ ⊆ V_B(δ_B)` over `U`'s orientation range:
@@ -387,23 +402,33 @@ impl crate::icsu::IcsuGraph {
                     for smp in &ta.samples {
                         let bl = pin_geometry(qb, &posb, &[0.0, smp.eta.x, smp.eta.y]).0;
                         let opening = self.reserve(smp.offset - ta.amplitude, smp.opening);
-                        let b_half = half_width(ta.amplitude, opening - (smp.offset - ta.amplitude));
-                        let Some(cont) = Containment::new(cg, &lines, &bl, ta.theta0, b_half, opening) else {
+                        let b_half =
+                            half_width(ta.amplitude, opening - (smp.offset - ta.amplitude));
+                        let Some(cont) =
+                            Containment::new(cg, &lines, &bl, ta.theta0, b_half, opening)
+                        else {
                             continue;
                         };
                         // Candidates: U's centre at θ₀ inside T_B (necessary).
                         let u = triangle(&lines, cg.low, cg.theta0);
                         let u0 = Point2::from((u[0].coords + u[1].coords + u[2].coords) / 3.0);
                         let tb = triangle(&bl, opening, cg.theta0);
-                        let (mut x0, mut x1, mut y0, mut y1) =
-                            (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY, Real::NEG_INFINITY);
+                        let (mut x0, mut x1, mut y0, mut y1) = (
+                            Real::INFINITY,
+                            Real::NEG_INFINITY,
+                            Real::INFINITY,
+                            Real::NEG_INFINITY,
+                        );
                         for v in &tb {
                             x0 = x0.min(v.x - u0.x);
                             x1 = x1.max(v.x - u0.x);
                             y0 = y0.min(v.y - u0.y);
                             y1 = y1.max(v.y - u0.y);
                         }
-                        if !(x1 - x0).is_finite() || x1 - x0 > 100.0 * pitch || y1 - y0 > 100.0 * pitch {
+                        if !(x1 - x0).is_finite()
+                            || x1 - x0 > 100.0 * pitch
+                            || y1 - y0 > 100.0 * pitch
+                        {
                             continue;
                         }
                         for dy in (y0 / pitch).ceil() as i64..=(y1 / pitch).floor() as i64 {

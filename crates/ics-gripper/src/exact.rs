@@ -67,7 +67,9 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Which model of the part the ICS regions use.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum IcsModel {
     /// The thesis's model (§4.4.1): only the three designated faces count.
@@ -102,7 +104,9 @@ impl std::str::FromStr for IcsModel {
         match s {
             "thesis" => Ok(IcsModel::Thesis),
             "exact" => Ok(IcsModel::Exact),
-            _ => Err(format!("unknown ICS model '{s}' (expected thesis or exact)")),
+            _ => Err(format!(
+                "unknown ICS model '{s}' (expected thesis or exact)"
+            )),
         }
     }
 }
@@ -179,7 +183,7 @@ impl GrownPart {
         if radius <= 0.0 {
             let edges = part.edges().into_iter().map(|(e, _)| e).collect();
             return Some(GrownPart {
-                    vertices: part.vertices().to_vec(),
+                vertices: part.vertices().to_vec(),
                 edges,
                 gap: 0.0,
             });
@@ -232,7 +236,10 @@ impl GrownPart {
             let (pa, pb) = (self.vertices[a], self.vertices[b]);
             if (pa.z - z) * (pb.z - z) < 0.0 {
                 let t = (z - pa.z) / (pb.z - pa.z);
-                pts.push(Point2::new(pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)));
+                pts.push(Point2::new(
+                    pa.x + t * (pb.x - pa.x),
+                    pa.y + t * (pb.y - pa.y),
+                ));
             }
         }
         convex_hull2(&pts, 1e-12)
@@ -266,7 +273,9 @@ impl ShadowCache {
     fn get(&self, z: Real) -> Option<std::sync::Arc<Poly>> {
         let k = (z.max(0.0) / self.step).ceil() as usize;
         let cell = self.levels.get(k)?;
-        let p = cell.get_or_init(|| std::sync::Arc::new(Poly::new(self.grown.shadow(k as Real * self.step))));
+        let p = cell.get_or_init(|| {
+            std::sync::Arc::new(Poly::new(self.grown.shadow(k as Real * self.step)))
+        });
         (p.v.len() >= 3).then(|| p.clone())
     }
 }
@@ -404,7 +413,9 @@ fn minkowski(a: &[Point2], b: &[Point2]) -> Vec<Point2> {
         p[(s + k + 1) % n] - p[(s + k) % n]
     };
     while i < na || j < nb {
-        out.push(Point2::from(a[(ia + i) % na].coords + b[(ib + j) % nb].coords));
+        out.push(Point2::from(
+            a[(ia + i) % na].coords + b[(ib + j) % nb].coords,
+        ));
         if i >= na {
             j += 1;
             continue;
@@ -433,7 +444,9 @@ fn minkowski(a: &[Point2], b: &[Point2]) -> Vec<Point2> {
         while clean.len() >= 2 {
             let (a, b) = (clean[clean.len() - 2], clean[clean.len() - 1]);
             let (u, v) = (b - a, p - b);
-            if (u.x * v.y - u.y * v.x).abs() <= 1e-14 * (u.norm() * v.norm()).max(1e-300) && u.dot(&v) > 0.0 {
+            if (u.x * v.y - u.y * v.x).abs() <= 1e-14 * (u.norm() * v.norm()).max(1e-300)
+                && u.dot(&v) > 0.0
+            {
                 clean.pop();
             } else {
                 break;
@@ -582,7 +595,12 @@ impl Closing {
         }
         let c = b0.iter().fold(Vector2::zeros(), |a, x| a + x.coords) / b0.len() as Real;
         (0..3)
-            .flat_map(|i| self.shadows[i].e.iter().map(move |(n, o)| o - n.dot(&(c + w[i]))))
+            .flat_map(|i| {
+                self.shadows[i]
+                    .e
+                    .iter()
+                    .map(move |(n, o)| o - n.dot(&(c + w[i])))
+            })
             .fold(Real::INFINITY, Real::min)
     }
 
@@ -596,10 +614,9 @@ impl Closing {
                     a[j] += self.coef[k][i][j] * w[k];
                 }
             }
-            self.shadows[i]
-                .e
-                .iter()
-                .all(|(n, o)| max_sinusoid(n.dot(&a[0]) - o, n.dot(&a[1]), n.dot(&a[2]), cl, ch) <= tol)
+            self.shadows[i].e.iter().all(|(n, o)| {
+                max_sinusoid(n.dot(&a[0]) - o, n.dot(&a[1]), n.dot(&a[2]), cl, ch) <= tol
+            })
         })
     }
 
@@ -608,7 +625,14 @@ impl Closing {
     /// form, also at θ₀), or, away from θ₀, by a common point at the middle
     /// whose margin `ρ` exceeds the obstacles' motion `L |θ − θ_m|` over the
     /// piece.
-    fn covers(&self, lo: Real, hi: Real, depth: usize, tol: Real, buf: &mut [Vec<Point2>; 2]) -> bool {
+    fn covers(
+        &self,
+        lo: Real,
+        hi: Real,
+        depth: usize,
+        tol: Real,
+        buf: &mut [Vec<Point2>; 2],
+    ) -> bool {
         // The closed form on the coarser pieces (it does not gain from
         // finer ones), the margin test on all.
         if depth >= 5 && hi - lo < PI {
@@ -643,7 +667,11 @@ impl Pins<'_> {
         let mk = |i: usize| -> Option<std::sync::Arc<Poly>> {
             let full = self.grown.get(delta - self.h[i])?;
             let (lo, hi) = self.window[i];
-            if full.v.iter().all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y) {
+            if full
+                .v
+                .iter()
+                .all(|p| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y)
+            {
                 return Some(full);
             }
             let mut a = full.v.clone();
@@ -669,7 +697,14 @@ impl Pins<'_> {
     /// `a = p_1`) among points of the inverted contact triangle (cheap), or
     /// (`clip`) from the clipped intersection. Checked strictly against
     /// every edge.
-    fn common_point(&self, s: &[std::sync::Arc<Poly>; 3], delta: Real, theta: Real, clip: bool, buf: &mut [Vec<Point2>; 2]) -> bool {
+    fn common_point(
+        &self,
+        s: &[std::sync::Arc<Poly>; 3],
+        delta: Real,
+        theta: Real,
+        clip: bool,
+        buf: &mut [Vec<Point2>; 2],
+    ) -> bool {
         let tol = self.tol;
         let w = [Vector2::zeros(), self.w(1, theta), self.w(2, theta)];
         let inside = |a: &Vector2| (0..3).all(|i| s[i].strictly_contains(&(a + w[i]), tol));
@@ -718,7 +753,13 @@ impl Pins<'_> {
                 return None;
             }
             let u = self.q[j] - self.q[i];
-            let (f, b) = circle_clearance(&Poly::new(m), u.norm(), u.y.atan2(u.x), self.theta0, self.tol);
+            let (f, b) = circle_clearance(
+                &Poly::new(m),
+                u.norm(),
+                u.y.atan2(u.x),
+                self.theta0,
+                self.tol,
+            );
             fwd = fwd.min(f);
             back = back.min(b);
             if fwd <= 0.0 || back <= 0.0 {
@@ -767,7 +808,13 @@ impl Pins<'_> {
                 }
             }
             let (mut hi, f) = found?;
-            let mut lo = start + order.iter().copied().filter(|&g| g < f).fold(0.0, Real::max) * (room - start);
+            let mut lo = start
+                + order
+                    .iter()
+                    .copied()
+                    .filter(|&g| g < f)
+                    .fold(0.0, Real::max)
+                    * (room - start);
             for _ in 0..2 {
                 let mid = 0.5 * (lo + hi);
                 if self.common_point(&s, delta, at(mid), true, buf) {
@@ -793,7 +840,13 @@ impl Pins<'_> {
 impl ExactModel {
     /// The exact opening of the grasp with pins at `pos` (world, pin 1 at
     /// the origin), tip offsets `h` and thesis region `ics` on quadruple `q`.
-    pub fn opening(&self, q: &Quadruple, pos: &[[Real; 2]; 3], h: &[Real; 3], ics: &GraspIcs) -> ExactOpening {
+    pub fn opening(
+        &self,
+        q: &Quadruple,
+        pos: &[[Real; 2]; 3],
+        h: &[Real; 3],
+        ics: &GraspIcs,
+    ) -> ExactOpening {
         self.opening_with(q, pos, h, ics, 7)
     }
 
@@ -826,7 +879,11 @@ impl ExactModel {
         };
         let thesis = ics.thesis_delta_star;
         let span = (thesis - ics.delta0).max(0.0);
-        let hint = |d: Real| ics.sinusoid.orientation_range(d).map(|(a, _)| ics.theta0 - a);
+        let hint = |d: Real| {
+            ics.sinusoid
+                .orientation_range(d)
+                .map(|(a, _)| ics.theta0 - a)
+        };
         let mut buf = [Vec::new(), Vec::new()];
         let mut cbuf = [Vec::new(), Vec::new()];
         let closing = Closing::new(&pins);

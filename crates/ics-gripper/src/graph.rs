@@ -168,9 +168,9 @@ impl CaptureGraph {
                 match &exact {
                     None => Some((g.clone(), reserve(ics), None)),
                     Some(m) => {
-                        let pos = g.pins.map(|p| {
-                            [p[0] as Real * params.pitch, p[1] as Real * params.pitch]
-                        });
+                        let pos = g
+                            .pins
+                            .map(|p| [p[0] as Real * params.pitch, p[1] as Real * params.pitch]);
                         let h = g.pins.map(|p| p[2] as Real * params.height_step);
                         let o = m.opening(&q, &pos, &h, &ics);
                         Some((g.clone(), reserve(ics.with_opening(o.certified)), Some(o)))
@@ -215,7 +215,11 @@ impl CaptureGraph {
             params: *params,
             grasps,
             ics,
-            model: if exact.is_some() { model } else { IcsModel::Thesis },
+            model: if exact.is_some() {
+                model
+            } else {
+                IcsModel::Thesis
+            },
             margin,
             openings,
             nodes,

@@ -49,8 +49,8 @@ use crate::frame::Quadruple;
 use crate::ics::{pin_geometry, GraspIcs};
 use crate::params::{GripperParams, Pruning};
 use crate::reach::Digraph;
-use ics_core::geometry::{clip_polygon, convex_hull2, polygon_from_halfplanes, ConvexPolyhedron};
 use ics_core::geometry::HalfPlane2;
+use ics_core::geometry::{clip_polygon, convex_hull2, polygon_from_halfplanes, ConvexPolyhedron};
 use ics_core::math::{wrap_angle, Matrix2, Matrix3, Point2, Real, Vector2, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -385,9 +385,15 @@ impl PinTriple {
         if t.configs.len() < 3 {
             return None;
         }
-        let c = Point2::from(t.robust.iter().fold(Vector2::zeros(), |a, p| a + p.coords) / t.robust.len() as Real);
+        let c = Point2::from(
+            t.robust.iter().fold(Vector2::zeros(), |a, p| a + p.coords) / t.robust.len() as Real,
+        );
         let mut etas = vec![c];
-        etas.extend(t.robust.iter().map(|v| Point2::from((v.coords + c.coords) * 0.5)));
+        etas.extend(
+            t.robust
+                .iter()
+                .map(|v| Point2::from((v.coords + c.coords) * 0.5)),
+        );
         for eta in etas {
             if let Some(ics) = GraspIcs::from_pins(q, &pos, &[0.0, eta.x, eta.y]) {
                 t.samples.push(HeightSample {
@@ -403,7 +409,12 @@ impl PinTriple {
 
     /// Raise the samples' openings with the exact model and widen the
     /// orientation range accordingly.
-    pub fn certify_samples(&mut self, q: &Quadruple, params: &GripperParams, exact: &crate::exact::ExactModel) {
+    pub fn certify_samples(
+        &mut self,
+        q: &Quadruple,
+        params: &GripperParams,
+        exact: &crate::exact::ExactModel,
+    ) {
         let pos = cells_pos(&self.cells, params);
         for s in &mut self.samples {
             let h = [0.0, s.eta.x, s.eta.y];
@@ -471,10 +482,7 @@ impl PinTriple {
         let x = inv * b0;
         let c2 = inv * Vector3::new(0.0, q.pins[1].d, 0.0);
         let c3 = inv * Vector3::new(0.0, 0.0, q.pins[2].d);
-        Some((
-            Point2::new(x.x, x.y),
-            Matrix2::new(c2.x, c3.x, c2.y, c3.y),
-        ))
+        Some((Point2::new(x.x, x.y), Matrix2::new(c2.x, c3.x, c2.y, c3.y)))
     }
 
     /// The absolute tip offsets (lengths; the lowest pin at 0) and the lift
@@ -524,7 +532,11 @@ fn triangle_vertices(lines: &[crate::ics::PinLine; 3], delta: Real, theta: Real)
             (a.normal.x * b.offset - b.normal.x * a.offset) / det,
         )
     };
-    [meet(&hp[0], &hp[1]), meet(&hp[0], &hp[2]), meet(&hp[1], &hp[2])]
+    [
+        meet(&hp[0], &hp[1]),
+        meet(&hp[0], &hp[2]),
+        meet(&hp[1], &hp[2]),
+    ]
 }
 
 /// A node of the ICSU graph: a pin triple with pin 1 at plate cell `cell`.
@@ -610,6 +622,7 @@ impl IcsuGraph {
         model: crate::exact::IcsModel,
         margin: Real,
         cages: bool,
+        progress: &(dyn Fn(usize) + Sync),
     ) -> Self {
         let t0 = Instant::now();
         let nf = part.face_count();
@@ -632,6 +645,7 @@ impl IcsuGraph {
             }
         }
         type Found = (Vec<PinTriple>, Vec<crate::caged::CageTriple>, usize);
+        let done = std::sync::atomic::AtomicUsize::new(0);
         let per: Vec<Found> = quads
             .par_iter()
             .enumerate()
@@ -647,6 +661,7 @@ impl IcsuGraph {
                         cg.extend(crate::caged::CageTriple::new(qi, q, cells, params));
                     }
                 });
+                progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
                 (out, cg, n)
             })
             .collect();
@@ -707,7 +722,11 @@ impl IcsuGraph {
             nodes,
             first_node,
             shifts,
-            model: if exact.is_some() { model } else { crate::exact::IcsModel::Thesis },
+            model: if exact.is_some() {
+                model
+            } else {
+                crate::exact::IcsModel::Thesis
+            },
             margin,
             graph: Digraph::default(),
             stats: IcsuStats::default(),
@@ -864,7 +883,13 @@ impl IcsuGraph {
     /// Switches from the shifts of triple `ia` to those of `ib` whose
     /// capture piece `pb` (pin 1 at the origin) strictly overlaps `Q_A`:
     /// `Δ = s_B − s_A` with `Δ·pitch ∈ Q_A ⊕ (−P_B)`.
-    pub(crate) fn lattice_switches(&self, ia: usize, ib: usize, pb: &[Point2], out: &mut Vec<(u32, u32)>) {
+    pub(crate) fn lattice_switches(
+        &self,
+        ia: usize,
+        ib: usize,
+        pb: &[Point2],
+        out: &mut Vec<(u32, u32)>,
+    ) {
         let pitch = self.params.pitch;
         let tol = 1e-9 * pitch;
         let ta = &self.triples[ia];
@@ -922,7 +947,11 @@ impl IcsuGraph {
     pub fn ics(&self, n: usize, eta: &Point2) -> Option<GraspIcs> {
         let t = &self.triples[self.nodes[n].triple as usize];
         let q = &self.quadruples[t.quadruple];
-        GraspIcs::from_pins(q, &self.pos(self.nodes[n].triple as usize), &[0.0, eta.x, eta.y])
+        GraspIcs::from_pins(
+            q,
+            &self.pos(self.nodes[n].triple as usize),
+            &[0.0, eta.x, eta.y],
+        )
     }
 
     /// The opening `δ₀ + (1 − margin)(δ − δ₀)` actually used for a region
@@ -956,7 +985,13 @@ impl IcsuGraph {
     }
 
     /// [`Self::captures`] at the opening `delta` (the thesis δ* when `None`).
-    pub fn captures_at(&self, n: usize, eta: &Point2, delta: Option<Real>, config: &[Real; 3]) -> bool {
+    pub fn captures_at(
+        &self,
+        n: usize,
+        eta: &Point2,
+        delta: Option<Real>,
+        config: &[Real; 3],
+    ) -> bool {
         let Some(ics) = self.region(n, eta, delta) else {
             return false;
         };
@@ -965,9 +1000,9 @@ impl IcsuGraph {
             return false;
         };
         let scale = 1.0 + ics.delta_star.abs();
-        ics.lines.iter().all(|l| {
-            l.eval(config[0] - sh.x, config[1] - sh.y, t, ics.delta_star) >= -1e-9 * scale
-        })
+        ics.lines
+            .iter()
+            .all(|l| l.eval(config[0] - sh.x, config[1] - sh.y, t, ics.delta_star) >= -1e-9 * scale)
     }
 
     /// The immobilizing configuration `(x, y, θ₀)` of node `n` at heights
@@ -1007,22 +1042,23 @@ impl IcsuGraph {
     /// The switch `a → b` with its witness: relative heights of `a` (where
     /// the part is immobilized) and of `b` (which captures it there).
     pub fn switch(&self, a: usize, b: usize) -> Option<(Point2, Capture)> {
-        let (ta, tb) = (
-            self.nodes[a].triple as usize,
-            self.nodes[b].triple as usize,
-        );
+        let (ta, tb) = (self.nodes[a].triple as usize, self.nodes[b].triple as usize);
         let theta = self.triples[ta].theta0;
         let sa = self.shift(a);
         let sb = self.shift(b);
         let ta_t = &self.triples[ta];
-        let (xa0, xa1) = ta_t.contact_map(&self.quadruples[ta_t.quadruple], &self.pos(ta), theta)?;
+        let (xa0, xa1) =
+            ta_t.contact_map(&self.quadruples[ta_t.quadruple], &self.pos(ta), theta)?;
         let xa1inv = xa1.try_inverse()?;
         for (piece, heights) in self.capture_pieces(tb, theta) {
             // (Q_A + s_A) ∩ (piece + s_B), by clipping.
             let mut inter: Vec<Point2> = ta_t.configs.iter().map(|p| p + sa).collect();
             let pw: Vec<Point2> = piece.iter().map(|p| p + sb).collect();
             for k in 0..pw.len() {
-                inter = clip_polygon(&inter, &HalfPlane2::left_of(&pw[k], &pw[(k + 1) % pw.len()]));
+                inter = clip_polygon(
+                    &inter,
+                    &HalfPlane2::left_of(&pw[k], &pw[(k + 1) % pw.len()]),
+                );
                 if inter.len() < 3 {
                     break;
                 }
@@ -1030,14 +1066,20 @@ impl IcsuGraph {
             if inter.len() < 3 {
                 continue;
             }
-            let c = Point2::from(inter.iter().fold(Vector2::zeros(), |s, p| s + p.coords) / inter.len() as Real);
+            let c = Point2::from(
+                inter.iter().fold(Vector2::zeros(), |s, p| s + p.coords) / inter.len() as Real,
+            );
             let eta_a = Point2::from(xa1inv * (c - sa - xa0.coords).coords);
             let (eta_b, opening) = match heights {
                 PieceHeights::Fixed(e, d) => (e, Some(d)),
                 PieceHeights::Map => {
                     let tb_t = &self.triples[tb];
-                    let (xb0, xb1) = tb_t.contact_map(&self.quadruples[tb_t.quadruple], &self.pos(tb), theta)?;
-                    (Point2::from(xb1.try_inverse()? * (c - sb - xb0.coords).coords), None)
+                    let (xb0, xb1) =
+                        tb_t.contact_map(&self.quadruples[tb_t.quadruple], &self.pos(tb), theta)?;
+                    (
+                        Point2::from(xb1.try_inverse()? * (c - sb - xb0.coords).coords),
+                        None,
+                    )
                 }
             };
             let config = [c.x, c.y, theta];
@@ -1066,7 +1108,13 @@ impl IcsuGraph {
     /// excluded, `to` last). `None` when no such sequence of at most
     /// `max_steps` steps is found along the segment (or through the
     /// triple's centre).
-    pub fn translate(&self, n: usize, from: &Point2, to: &Point2, max_steps: usize) -> Option<Vec<Point2>> {
+    pub fn translate(
+        &self,
+        n: usize,
+        from: &Point2,
+        to: &Point2,
+        max_steps: usize,
+    ) -> Option<Vec<Point2>> {
         let direct = self.translate_segment(n, from, to, max_steps);
         if direct.is_some() {
             return direct;
@@ -1078,7 +1126,13 @@ impl IcsuGraph {
         Some(a)
     }
 
-    fn translate_segment(&self, n: usize, from: &Point2, to: &Point2, max_steps: usize) -> Option<Vec<Point2>> {
+    fn translate_segment(
+        &self,
+        n: usize,
+        from: &Point2,
+        to: &Point2,
+        max_steps: usize,
+    ) -> Option<Vec<Point2>> {
         let mut out = Vec::new();
         let mut cur = *from;
         if (to - from).norm() <= 1e-12 {

@@ -47,7 +47,6 @@ mod sinusoid;
 mod verify;
 
 pub use caged::{CageTriple, CAGE_SPREAD};
-pub use icsu::HeightSample;
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
 pub use enumerate::{enumerate_grasps, face_quadruples, for_each_grasp, GraspCounts, GraspSet};
 pub use error::GripperError;
@@ -56,11 +55,15 @@ pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
-pub use icsu::{Affine2, Capture, PieceHeights, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PinTriple};
+pub use icsu::HeightSample;
+pub use icsu::{
+    Affine2, Capture, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PieceHeights, PinTriple,
+};
 pub use params::{GripperParams, Pruning};
 pub use plan::{
-    Endpoint, EndpointReport, ManipulationCounts, ManipulationOptions, ManipulationReport, PinSetting,
-    PlanPose, PlanStep, Planner, Planning, PlanningGraph, Request, RequestError, StepKind, DEFAULT_MARGIN,
+    Endpoint, EndpointReport, ManipulationCounts, ManipulationOptions, ManipulationReport,
+    PinSetting, PlanPose, PlanStep, Planner, Planning, PlanningGraph, Request, RequestError,
+    StepKind, DEFAULT_MARGIN,
 };
 pub use reach::{reach, strongly_connected_components, Digraph, ReachStats};
 pub use report::{GraspEntry, GraspIcsSummary, GraspReport};

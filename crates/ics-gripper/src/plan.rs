@@ -194,6 +194,16 @@ pub struct PlanStep {
     pub pose_after: PlanPose,
 }
 
+/// A number for a message: plain when moderate, in scientific notation
+/// otherwise.
+fn short(x: Real) -> String {
+    if x.abs() < 1e6 {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A requested endpoint.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Request {
@@ -217,7 +227,7 @@ pub enum Request {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum RequestError {
     /// `node:ID` out of range.
-    #[error("node {node} does not exist (the graph has {nodes} configurations, 0 to {})", nodes.saturating_sub(1))]
+    #[error("node {node} does not exist (the graph has {nodes} nodes, 0 to {})", nodes.saturating_sub(1))]
     NoSuchNode {
         /// Requested.
         node: usize,
@@ -228,7 +238,7 @@ pub enum RequestError {
     #[error("node {0} is a cage (a waypoint of caged moves), not an immobilizing configuration")]
     CageNode(usize),
     /// The position is off the plate.
-    #[error("position ({x}, {y}) is off the plate (x and y must lie within [{lo}, {hi}])")]
+    #[error("position ({}, {}) is off the plate (x and y must lie within [{lo}, {hi}])", short(*x), short(*y))]
     OffPlate {
         /// x.
         x: Real,
@@ -332,7 +342,8 @@ fn closest_in_polygon(poly: &[Point2], p: &Point2) -> Point2 {
 }
 
 impl Planning {
-    /// Build the planner for `part`.
+    /// Build the planner for `part`. `progress` is called with the number
+    /// of face quadruples done (out of [`crate::face_quadruples`]'s count).
     pub fn build(
         part: &ConvexPolyhedron,
         params: &GripperParams,
@@ -363,7 +374,14 @@ impl Planning {
                 (PlanningGraph::Discrete(g), d)
             }
             Planner::Icsu => {
-                let g = IcsuGraph::build(part, params, options.ics, options.margin, options.cages);
+                let g = IcsuGraph::build(
+                    part,
+                    params,
+                    options.ics,
+                    options.margin,
+                    options.cages,
+                    progress,
+                );
                 let d = g.graph.clone();
                 (PlanningGraph::Icsu(g), d)
             }
@@ -499,7 +517,9 @@ impl Planning {
                 };
                 let mut best: Option<(Real, Endpoint)> = None;
                 for v in 0..n {
-                    if !self.is_configuration(v) || bottom_face.is_some_and(|f| self.bottom_face(v) != f) {
+                    if !self.is_configuration(v)
+                        || bottom_face.is_some_and(|f| self.bottom_face(v) != f)
+                    {
                         continue;
                     }
                     let e = match &self.graph {
@@ -568,7 +588,14 @@ impl Planning {
         }
     }
 
-    fn icsu_step(&self, g: &IcsuGraph, k: usize, n: usize, eta: &Point2, opening: Option<Real>) -> Option<PlanStep> {
+    fn icsu_step(
+        &self,
+        g: &IcsuGraph,
+        k: usize,
+        n: usize,
+        eta: &Point2,
+        opening: Option<Real>,
+    ) -> Option<PlanStep> {
         let ti = g.nodes[n].triple as usize;
         let t = &g.triples[ti];
         let ics = g.region(n, eta, opening)?;
@@ -579,7 +606,7 @@ impl Planning {
             (
                 t.cells[i][0] + cell[0] as i64,
                 t.cells[i][1] + cell[1] as i64,
-                h[i] / s,
+                h[i] / s + 0.0,
             )
         });
         let c = g.config(n, eta)?;
@@ -594,7 +621,13 @@ impl Planning {
         })
     }
 
-    fn expand_icsu(&self, g: &IcsuGraph, path: &[usize], from: &Endpoint, to: &Endpoint) -> Option<Vec<PlanStep>> {
+    fn expand_icsu(
+        &self,
+        g: &IcsuGraph,
+        path: &[usize],
+        from: &Endpoint,
+        to: &Endpoint,
+    ) -> Option<Vec<PlanStep>> {
         const MAX_STEPS: usize = 400;
         let mut steps: Vec<PlanStep> = Vec::new();
         let mut eta = from.eta?;
@@ -616,7 +649,10 @@ impl Planning {
                 let (eta_a, cage_step, cap) = self.cage_move(g, a, b, c)?;
                 within(&mut steps, a, &eta, &eta_a)?;
                 let k = steps.len();
-                steps.push(PlanStep { step: k, ..cage_step });
+                steps.push(PlanStep {
+                    step: k,
+                    ..cage_step
+                });
                 let k = steps.len();
                 steps.push(self.icsu_step(g, k, c, &cap.0, Some(cap.1))?);
                 eta = cap.0;
@@ -637,7 +673,13 @@ impl Planning {
     /// The caged move `a → cage → c`: the heights of `a` where the part is
     /// immobilized before the cage takes it, the cage's step, and the
     /// heights and opening of `c` that capture the squeezed cage's region.
-    fn cage_move(&self, g: &IcsuGraph, a: usize, cage: usize, c: usize) -> Option<(Point2, PlanStep, (Point2, Real))> {
+    fn cage_move(
+        &self,
+        g: &IcsuGraph,
+        a: usize,
+        cage: usize,
+        c: usize,
+    ) -> Option<(Point2, PlanStep, (Point2, Real))> {
         let ci = g.nodes[cage].triple as usize - g.triples.len();
         let cg = &g.cages[ci];
         let lines = g.cage_lines(ci);
@@ -659,7 +701,9 @@ impl Planning {
                 return None;
             }
         }
-        let w = Point2::from(inter.iter().fold(Vector2::zeros(), |s, p| s + p.coords) / inter.len() as Real);
+        let w = Point2::from(
+            inter.iter().fold(Vector2::zeros(), |s, p| s + p.coords) / inter.len() as Real,
+        );
         let eta_a = g.heights_for(a, &w)?;
         // Exit: a height sample of c whose region contains the cage's.
         let exit = g.cage_exit(ci, cage, c)?;
@@ -673,7 +717,7 @@ impl Planning {
             (
                 cg.cells[i][0] + cell[0] as i64,
                 cg.cells[i][1] + cell[1] as i64,
-                h[i] / s,
+                h[i] / s + 0.0,
             )
         });
         let u = triangle(&lines, cg.low, cg.theta0);

@@ -241,7 +241,13 @@ impl ReachStats {
 /// configurations of one node count as connected. Lengths are sampled from
 /// `samples` seeded starts among the nodes of positive weight (all of them
 /// when fewer), each reached node counted once.
-pub fn reach(g: &Digraph, face: &[u32], weight_of: &[u64], samples: usize, seed: u64) -> ReachStats {
+pub fn reach(
+    g: &Digraph,
+    face: &[u32],
+    weight_of: &[u64],
+    samples: usize,
+    seed: u64,
+) -> ReachStats {
     let n = g.len();
     assert_eq!(face.len(), n);
     assert_eq!(weight_of.len(), n);

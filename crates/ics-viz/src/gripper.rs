@@ -301,18 +301,18 @@ pub fn ics_sinusoids(ics: &ics_gripper::GraspIcs, title: &str) -> String {
     plot.render(560.0, 340.0)
 }
 
-/// A strip of a manipulation plan: one panel per step with the pins set
-/// for that step and the part's outline after it (the previous outline
-/// dashed).
+/// A strip of a manipulation plan (either planner): one panel per step
+/// with the pins set for that step (their height in step units beside
+/// them) and the part's outline after it (the previous outline dashed; a
+/// caged step's outline, an estimate of where the part is, dotted).
 pub fn plan_strip(
     part: &ConvexPolyhedron,
-    graph: &ics_gripper::CaptureGraph,
-    path: &[usize],
+    p: &GripperParams,
+    steps: &[ics_gripper::PlanStep],
     title: &str,
 ) -> String {
-    let p = &graph.params;
-    let cols = 6usize.min(path.len().max(1));
-    let rows = path.len().div_ceil(cols);
+    let cols = 6usize.min(steps.len().max(1));
+    let rows = steps.len().div_ceil(cols);
     let cell = 150.0;
     let k = p.grid as Real;
     let world = (k + 2.0) * p.pitch;
@@ -322,12 +322,8 @@ pub fn plan_strip(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" viewBox=\"0 0 {w:.1} {h:.1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"6\" y=\"16\" font-family=\"sans-serif\" font-size=\"13\">{}</text>\n",
         crate::escape(title)
     );
-    let outline = |n: usize| -> Vec<Point2> {
-        let nd = graph.nodes[n];
-        let g = &graph.grasps[nd.grasp as usize];
-        let t = g.pose.translation
-            + ics_core::math::Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * p.pitch;
-        let placed = part.transformed(&g.pose.rotation, &t);
+    let outline = |st: &ics_gripper::PlanStep| -> Vec<Point2> {
+        let placed = part.placed(&st.pose_after.part_pose);
         let pts: Vec<Point2> = placed
             .vertices()
             .iter()
@@ -335,7 +331,7 @@ pub fn plan_strip(
             .collect();
         convex_hull2(&pts, 1e-12)
     };
-    for (i, &n) in path.iter().enumerate() {
+    for (i, st) in steps.iter().enumerate() {
         let ox = (i % cols) as Real * cell;
         let oy = 24.0 + (i / cols) as Real * cell;
         let tx = |q: Point2| {
@@ -372,26 +368,34 @@ pub fn plan_strip(
         };
         if i > 0 {
             out.push_str(&poly(
-                &outline(path[i - 1]),
+                &outline(&steps[i - 1]),
                 "fill=\"none\" stroke=\"#888\" stroke-dasharray=\"3 2\"",
             ));
         }
-        out.push_str(&poly(
-            &outline(n),
-            "fill=\"#cfe3f5\" fill-opacity=\"0.8\" stroke=\"#1d4f7a\" stroke-width=\"1.2\"",
-        ));
-        for pin in graph.pins(n) {
-            let (x, y) = tx(Point2::new(
-                pin[0] as Real * p.pitch,
-                pin[1] as Real * p.pitch,
-            ));
+        let style = match st.kind {
+            ics_gripper::StepKind::Immobilize => {
+                "fill=\"#cfe3f5\" fill-opacity=\"0.8\" stroke=\"#1d4f7a\" stroke-width=\"1.2\""
+            }
+            ics_gripper::StepKind::Cage => {
+                "fill=\"#f5e6cf\" fill-opacity=\"0.6\" stroke=\"#7a4f1d\" stroke-width=\"1.2\" stroke-dasharray=\"1 2\""
+            }
+        };
+        out.push_str(&poly(&outline(st), style));
+        for &(c, r, hh) in &st.pins {
+            let (x, y) = tx(Point2::new(c as Real * p.pitch, r as Real * p.pitch));
             out.push_str(&format!(
-                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"{}\"/>\n",
+                "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{:.1}\" fill=\"{}\"/>\n<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"8\" fill=\"#555\">{hh:.2}</text>\n",
                 (p.pin_radius * s).max(2.5),
-                PALETTE[1]
+                PALETTE[1],
+                x + 3.0,
+                y - 3.0
             ));
         }
-        out.push_str(&format!("<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"11\">step {i}</text>\n</g>\n", ox + 6.0, oy + 14.0));
+        let label = match st.kind {
+            ics_gripper::StepKind::Immobilize => format!("step {i}"),
+            ics_gripper::StepKind::Cage => format!("step {i} (caged)"),
+        };
+        out.push_str(&format!("<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"11\">{label}</text>\n</g>\n", ox + 6.0, oy + 14.0));
     }
     out.push_str("</svg>\n");
     out

@@ -1,14 +1,15 @@
-//! `ics manipulate`: in-hand manipulation plans over the capture graph
-//! (thesis §4.4).
+//! `ics manipulate`: in-hand manipulation plans (thesis §4.4, §4.5).
 
-use crate::bad_input;
-use crate::json::{m3, num, v3};
-use crate::legacy::{gripper_json, part_json, plan};
-use crate::opts::GripperOpts;
+use crate::opts::{parse_reals, GripperOpts, QuietOpt};
+use crate::out::OutDir;
+use crate::progress::Progress;
+use crate::{bad_input, no_solution, outln};
 use clap::Args;
-use ics_core::math::{Real, Vector3};
-use ics_gripper::{CaptureGraph, EdgeMethod, Pruning};
-use serde_json::{json, Value};
+use ics_core::report::PartReport;
+use ics_gripper::{
+    face_quadruples, EndpointReport, IcsModel, ManipulationOptions, ManipulationReport, PlanStep,
+    Planner, Planning, PlanningGraph, Request, StepKind,
+};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -19,8 +20,8 @@ pub struct ManipulateArgs {
     pub part: String,
     #[command(flatten)]
     pub gripper: GripperOpts,
-    /// Start: `x,y,θ` (plate position of the part's centroid and rotation in radians; the nearest
-    /// immobilizing configuration is used) or `node:ID`
+    /// Start: `x,y,θ` (plate position of the bottom face's frame origin, below the centroid, and
+    /// its rotation in radians; the nearest immobilizing configuration is used) or `node:ID`
     #[arg(long, allow_hyphen_values = true)]
     pub from: String,
     /// Goal, in the same form as --from
@@ -29,66 +30,57 @@ pub struct ManipulateArgs {
     /// Only consider configurations resting on this face (for `x,y,θ` poses)
     #[arg(long)]
     pub bottom_face: Option<usize>,
+    /// Planner: icsu (pin triples with continuous heights, §4.5) or discrete (§4.4.2)
+    #[arg(long, default_value_t = ManipulationOptions::default().planner)]
+    pub planner: Planner,
+    /// ICS regions: exact (the part's full geometry with pin shafts, certified) or thesis (§4.4.1)
+    #[arg(long, default_value_t = ManipulationOptions::default().ics)]
+    pub ics: IcsModel,
+    /// Fraction of every opening span δ* − δ₀ kept in reserve, in [0, 1)
+    #[arg(long, default_value_t = ManipulationOptions::default().margin)]
+    pub margin: f64,
+    /// No caged moves (ICSU planner)
+    #[arg(long)]
+    pub no_cages: bool,
     /// Print JSON (documented in docs/json.md)
     #[arg(long)]
     pub json: bool,
-    /// Write pictures of the plan (a strip of its steps, the first step's ICS) into DIR
+    /// Write pictures of the plan (a strip of its steps, the goal's ICS) into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
-    /// No progress bar
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub quiet: QuietOpt,
 }
 
-/// A parsed POSE argument.
-enum Pose {
-    Node(usize),
-    Config(Real, Real, Real),
-}
-
-fn parse_pose(s: &str, what: &str) -> anyhow::Result<Pose> {
+fn parse_request(s: &str, flag: &str, bottom_face: Option<usize>) -> anyhow::Result<Request> {
     if let Some(id) = s.strip_prefix("node:") {
         return match id.trim().parse::<usize>() {
-            Ok(n) => Ok(Pose::Node(n)),
-            Err(_) => bad_input!("--{what}: '{s}' is not node:ID with an integer ID"),
+            Ok(n) => Ok(Request::Node(n)),
+            Err(_) => bad_input!("--{flag}: '{s}' is not node:ID with an integer ID"),
         };
     }
-    let [x, y, th] = crate::cmd::parse_reals::<3>(s, what, "x,y,θ or node:ID")?;
-    Ok(Pose::Config(x, y, th))
-}
-
-/// The JSON of a node's configuration.
-pub fn config_json(g: &CaptureGraph, n: usize) -> Value {
-    let c = g.config(n);
-    let nd = g.nodes[n];
-    let gr = &g.grasps[nd.grasp as usize];
-    let t = gr.pose.translation
-        + Vector3::new(nd.cell[0] as Real, nd.cell[1] as Real, 0.0) * g.params.pitch;
-    json!({
-        "bottom_face": c.bottom_face,
-        "x": num(c.x),
-        "y": num(c.y),
-        "theta": num(c.theta),
-        "rotation": m3(&gr.pose.rotation),
-        "translation": v3(&t),
-    })
-}
-
-pub fn step_json(g: &CaptureGraph, k: usize, n: usize) -> Value {
-    json!({
-        "step": k,
-        "node": n,
-        "pins": g.pins(n),
-        "close_to": num(g.delta0(n)),
-        "open_to": num(g.delta_star(n)),
-        "pose_after": config_json(g, n),
+    let [x, y, theta] = parse_reals::<3>(s, flag, "x,y,θ or node:ID")?;
+    Ok(Request::Pose {
+        x,
+        y,
+        theta,
+        bottom_face,
     })
 }
 
 pub fn run(a: ManipulateArgs) -> anyhow::Result<()> {
     let params = a.gripper.params()?;
-    let from = parse_pose(&a.from, "from")?;
-    let to = parse_pose(&a.to, "to")?;
+    let options = ManipulationOptions {
+        planner: a.planner,
+        ics: a.ics,
+        margin: a.margin,
+        cages: !a.no_cages,
+    };
+    if let Err(e) = options.validate() {
+        bad_input!("--margin: {e}");
+    }
+    let from = parse_request(&a.from, "from", a.bottom_face)?;
+    let to = parse_request(&a.to, "to", a.bottom_face)?;
     let (name, part) = ics_io::load_polyhedron(&a.part)?;
     if let Some(f) = a.bottom_face {
         if f >= part.face_count() {
@@ -98,129 +90,180 @@ pub fn run(a: ManipulateArgs) -> anyhow::Result<()> {
             );
         }
     }
-    let (set, grasp_secs) = plan(&part, &params, Pruning::Full, a.quiet || a.json)?;
+    let svg = a.svg.as_deref().map(OutDir::prepare).transpose()?;
     let t = Instant::now();
-    let graph = CaptureGraph::build(&part, &params, &set.grasps, EdgeMethod::Dominance);
-    let build = t.elapsed().as_secs_f64();
-    if graph.nodes.is_empty() {
-        bad_input!(
-            "{name} has no immobilizing grasp on a {}x{} grid with {} heights",
+    let bar = Progress::new(
+        face_quadruples(&part, &params).0.len() as u64,
+        "manipulation graph",
+        a.quiet.quiet || a.json,
+    );
+    let planning = Planning::build(&part, &params, &options, &|n| bar.set(n as u64))?;
+    bar.finish();
+    if planning.counts().nodes == 0 {
+        no_solution!(
+            "{}: no immobilizing configuration on a {}x{} grid with {} heights",
+            crate::text::printable(&name),
             params.grid,
             params.grid,
             params.heights
         );
     }
-    let radius = 0.5 * part.diameter();
-    let resolve = |p: &Pose, what: &str| -> anyhow::Result<usize> {
-        match p {
-            Pose::Node(n) if *n < graph.nodes.len() => Ok(*n),
-            Pose::Node(n) => bad_input!(
-                "--{what} node:{n}: there are only {} nodes",
-                graph.nodes.len()
-            ),
-            Pose::Config(x, y, th) => match graph.nearest(*x, *y, *th, a.bottom_face, radius) {
-                Some(n) => Ok(n),
-                None => bad_input!(
-                    "--{what}: no configuration rests on face {:?}",
-                    a.bottom_face
-                ),
-            },
-        }
+    let resolve = |r: &Request, flag: &str| match planning.resolve(r, &part) {
+        Ok(e) => Ok(e),
+        Err(e) => Err(anyhow::Error::new(crate::error::InputError(format!(
+            "--{flag}: {e}"
+        )))),
     };
     let s = resolve(&from, "from")?;
     let g = resolve(&to, "to")?;
-    let path = graph.shortest_path(s, g);
-    let st = graph.stats;
-    if let Some(dir) = &a.svg {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
-        if let Some(p) = &path {
-            std::fs::write(
-                dir.join("plan.svg"),
-                ics_viz::gripper::plan_strip(
-                    &part,
-                    &graph,
-                    p,
-                    &format!("{name}: {} steps", p.len().saturating_sub(1)),
-                ),
-            )?;
-        }
-        let ics = &graph.ics[graph.nodes[g].grasp as usize];
-        std::fs::write(
-            dir.join("goal-ics.svg"),
-            ics_viz::gripper::ics_slices(ics, "goal: maximum ICS, slices T(δ*, θ)"),
-        )?;
-        std::fs::write(
-            dir.join("goal-sinusoids.svg"),
-            ics_viz::gripper::ics_sinusoids(ics, "goal: contact and critical sinusoids"),
-        )?;
+    if s.config.bottom_face != g.config.bottom_face {
+        no_solution!(
+            "no plan: the start rests on face {} and the goal on face {} (moves keep the bottom face on the plate)",
+            s.config.bottom_face,
+            g.config.bottom_face
+        );
     }
-    let requested = |p: &Pose| match p {
-        Pose::Node(_) => Value::Null,
-        Pose::Config(x, y, t) => json!([num(*x), num(*y), num(*t)]),
+    let Some(steps) = planning.plan(&s, &g) else {
+        let reach = planning
+            .digraph
+            .distances(s.node)
+            .iter()
+            .enumerate()
+            .filter(|&(v, &d)| d != u32::MAX && planning.is_configuration(v))
+            .count();
+        no_solution!(
+            "no plan from node {} to node {}: the goal is not reachable ({reach} configurations are)",
+            s.node,
+            g.node
+        );
     };
+    let seconds = t.elapsed().as_secs_f64();
+    let requested = |r: &Request| match *r {
+        Request::Node(_) => None,
+        Request::Pose { x, y, theta, .. } => Some([x, y, theta]),
+    };
+    let mut counts = planning.counts();
+    counts.moves = steps.len().saturating_sub(1);
+    let report = ManipulationReport {
+        part: PartReport::polyhedron(&name, &part),
+        gripper: params,
+        model: options,
+        from: EndpointReport {
+            requested: requested(&from),
+            node: s.node,
+            config: planning.pose(&s.config),
+        },
+        to: EndpointReport {
+            requested: requested(&to),
+            node: g.node,
+            config: planning.pose(&g.config),
+        },
+        steps,
+        counts,
+        seconds,
+    };
+    if let Some(dir) = svg {
+        write_pictures(&dir, &part, &planning, &report, &name)?;
+        dir.commit()?;
+    }
     if a.json {
-        crate::json::print(&json!({
-            "part": part_json(&name, &part),
-            "gripper": gripper_json(&params),
-            "graph": {
-                "prototypes": st.prototypes,
-                "grasps": st.grasps,
-                "nodes": st.nodes,
-                "edges": st.edges,
-                "grasp_seconds": num(grasp_secs),
-                "ics_seconds": num(st.ics_seconds),
-                "edge_seconds": num(st.edge_seconds),
-                "build_seconds": num(build),
-            },
-            "from": {"requested": requested(&from), "node": s, "config": config_json(&graph, s)},
-            "to": {"requested": requested(&to), "node": g, "config": config_json(&graph, g)},
-            "steps": path.as_ref().map(|p| p.len() - 1),
-            "plan": path.as_ref().map(|p| p.iter().enumerate().map(|(k, &n)| step_json(&graph, k, n)).collect::<Vec<_>>()),
-        }));
-        return Ok(());
+        return crate::out::print_json("manipulate", &report);
     }
-    println!(
-        "{name}: capture graph with {} nodes and {} edges ({} prototypes, {} grasps) built in {:.3} s (grasps {:.3} s)",
-        st.nodes, st.edges, st.prototypes, st.grasps, build, grasp_secs
-    );
-    let show = |n: usize| {
-        let c = graph.config(n);
-        format!(
-            "node {n} (face {}, x {:.4}, y {:.4}, θ {:.4})",
-            c.bottom_face, c.x, c.y, c.theta
-        )
+    print_text(&name, &planning, &report)
+}
+
+fn write_pictures(
+    dir: &OutDir,
+    part: &ics_core::geometry::ConvexPolyhedron,
+    planning: &Planning,
+    report: &ManipulationReport,
+    name: &str,
+) -> anyhow::Result<()> {
+    dir.write(
+        "plan.svg",
+        ics_viz::gripper::plan_strip(
+            part,
+            &planning.params,
+            &report.steps,
+            &format!("{name}: {} moves", report.counts.moves),
+        ),
+    )?;
+    // The goal's maximum ICS region (thesis triangles at the opening used).
+    let goal = report.to.node;
+    let ics = match &planning.graph {
+        PlanningGraph::Discrete(g) => Some(g.ics[g.nodes[goal].grasp as usize].clone()),
+        PlanningGraph::Icsu(g) => planning
+            .endpoint_of(goal)
+            .and_then(|e| g.region(goal, &e.eta?, None)),
     };
-    println!("from {}", show(s));
-    println!("to   {}", show(g));
-    match &path {
-        None => {
-            let reach = graph
-                .distances(s)
-                .iter()
-                .filter(|&&d| d != u32::MAX)
-                .count();
-            println!("no plan: the goal is not reachable from the start ({reach} nodes are)");
-        }
-        Some(p) => {
-            println!(
-                "plan of {} steps (each: set the pins, close the jaws to δ0, open them to δ*):",
-                p.len() - 1
-            );
-            for (k, &n) in p.iter().enumerate() {
-                let pins = graph.pins(n);
-                let c = graph.config(n);
-                println!(
-                    "  {k:>3}: pins {:?} close to {:.4} open to {:.4} -> x {:.4} y {:.4} θ {:.4}",
-                    pins,
-                    graph.delta0(n),
-                    graph.delta_star(n),
-                    c.x,
-                    c.y,
-                    c.theta
-                );
-            }
-        }
+    if let Some(ics) = ics {
+        dir.write(
+            "goal-ics.svg",
+            ics_viz::gripper::ics_slices(&ics, "goal: maximum ICS, slices T(δ, θ)"),
+        )?;
+        dir.write(
+            "goal-sinusoids.svg",
+            ics_viz::gripper::ics_sinusoids(&ics, "goal: contact and critical sinusoids"),
+        )?;
     }
     Ok(())
+}
+
+fn print_text(name: &str, planning: &Planning, r: &ManipulationReport) -> anyhow::Result<()> {
+    let c = &r.counts;
+    let size = match r.model.planner {
+        Planner::Discrete => format!("{} configurations from {} grasps", c.nodes, c.grasps),
+        Planner::Icsu => format!(
+            "{} placed triples from {} pin triples, {} cages",
+            c.nodes, c.triples, c.cages
+        ),
+    };
+    outln!(
+        "{}: {} planner, {} ICS regions: {size}, {} moves in the graph; built in {:.3} s",
+        crate::text::printable(name),
+        r.model.planner,
+        r.model.ics,
+        c.edges,
+        planning.grasp_seconds + planning.graph_seconds
+    )?;
+    let show = |e: &EndpointReport| {
+        let p = &e.config.pose;
+        format!(
+            "node {} (face {}, x {:.4}, y {:.4}, θ {:.4})",
+            e.node, e.config.bottom_face, p.translation.x, p.translation.y, p.theta
+        )
+    };
+    outln!("from {}", show(&r.from))?;
+    outln!("to   {}", show(&r.to))?;
+    outln!(
+        "plan of {} moves (each: with the jaws at open_to set the pins, close to close_to):",
+        c.moves
+    )?;
+    for st in &r.steps {
+        print_step(st)?;
+    }
+    Ok(())
+}
+
+fn print_step(st: &PlanStep) -> anyhow::Result<()> {
+    let pins: Vec<String> = st
+        .pins
+        .iter()
+        .map(|&(col, row, h)| format!("[{col},{row},{h:.3}]"))
+        .collect();
+    let p = &st.pose_after.pose;
+    let kind = match st.kind {
+        StepKind::Immobilize => "",
+        StepKind::Cage => " caged near",
+    };
+    outln!(
+        "  {:>3}: pins {} open {:.4} close {:.4} ->{kind} x {:.4} y {:.4} θ {:.4}",
+        st.step,
+        pins.join(" "),
+        st.open_to,
+        st.close_to,
+        p.translation.x,
+        p.translation.y,
+        p.theta
+    )
 }

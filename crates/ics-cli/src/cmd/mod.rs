@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod bench_fixture;
+pub mod bench_manipulate;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
