@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ics_core::shapes;
-use ics_gripper::{enumerate_grasps, CaptureGraph, EdgeMethod, GripperParams, Pruning};
+use ics_gripper::{enumerate_grasps, GripperParams, Pruning};
 
 fn benches(c: &mut Criterion) {
     let deca = shapes::builtin_decahedron();
@@ -26,17 +26,6 @@ fn benches(c: &mut Criterion) {
         });
     }
     g.finish();
-    // §4.4.3: the capture graph of the tetrahedron on the 5×5 gripper.
-    let p = GripperParams::default();
-    let grasps = enumerate_grasps(&tet, &p, Pruning::Full, &|_| {})
-        .expect("valid")
-        .grasps;
-    let mut m = c.benchmark_group("manipulate");
-    m.sample_size(10);
-    m.bench_function("capture graph tetrahedron K=5 H=10 (dominance)", |b| {
-        b.iter(|| CaptureGraph::build(&tet, &p, &grasps, EdgeMethod::Dominance))
-    });
-    m.finish();
 }
 
 criterion_group!(grasp, benches);

@@ -40,6 +40,9 @@ use std::f64::consts::PI;
 /// chosen so that `U` spans at most θ₀ ± this.
 pub const CAGE_SPREAD: Real = 0.03;
 
+/// The narrowest band of openings (× the pitch) a cage may use.
+pub const MIN_BAND: Real = 0.05;
+
 /// A cage: a pin triple at fixed heights used on a band of openings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CageTriple {
@@ -173,6 +176,10 @@ impl CageTriple {
                     hi = mid;
                 }
             }
+        }
+        // Bands thinner than this are beyond an actuator's precision.
+        if lo - d_lo < MIN_BAND * params.pitch {
+            return None;
         }
         // Use 90% of it, at the polygon's centroid (well inside).
         let d_hi = d_lo + 0.9 * (lo - d_lo);

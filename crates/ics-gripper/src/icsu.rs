@@ -208,6 +208,11 @@ impl TripleGeometry {
 /// used to move the part ([`PinTriple::robust`]).
 pub const ROBUST: Real = 0.25;
 
+/// The smallest thesis span (× the pitch) of the heights a triple uses to
+/// move the part: regions thinner than this are beyond an actuator's
+/// precision, and triples that never reach it are not used.
+pub const MIN_SPAN: Real = 0.02;
+
 /// One pin triple with continuous heights (§4.5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PinTriple {
@@ -232,7 +237,8 @@ pub struct PinTriple {
     /// `P(θ₀)`: the immobilizing relative heights (counter-clockwise).
     pub heights: Vec<Point2>,
     /// The *robust* immobilizing heights: those of `heights` whose thesis
-    /// span is at least [`ROBUST`] × `span_max` (counter-clockwise). The
+    /// span is at least [`ROBUST`] × `span_max` and [`MIN_SPAN`] × the
+    /// pitch (counter-clockwise). The
     /// part is moved within a triple only through them, so that every step
     /// of a translation advances by a bounded amount.
     pub robust: Vec<Point2>,
@@ -374,7 +380,10 @@ impl PinTriple {
         }
         t.span_max = lo;
         t.half_range = arc_half_width(amplitude, hi.min(2.0 * amplitude).max(lo));
-        t.robust = t.clip_span(&t.heights, ROBUST * t.span_max);
+        t.robust = t.clip_span(
+            &t.heights,
+            (ROBUST * t.span_max).max(MIN_SPAN * params.pitch),
+        );
         if t.robust.len() < 3 {
             return None;
         }
@@ -432,6 +441,13 @@ impl PinTriple {
         self.amplitude * (1.0 - (theta - self.theta0).cos())
     }
 
+    /// The immobilizing heights whose thesis span `δ* − δ₀` is at least
+    /// `d`: `P(θ₀)` clipped by `g_k(η) ≥ γ_k(d)` (the closed form of the
+    /// module documentation).
+    pub fn span_polygon(&self, d: Real) -> Vec<Point2> {
+        self.clip_span(&self.heights, d)
+    }
+
     /// Clip a polygon of η by the critical constraints `g_k ≥ γ_k(D)`.
     fn clip_span(&self, poly: &[Point2], d: Real) -> Vec<Point2> {
         let mut p = poly.to_vec();
@@ -445,7 +461,7 @@ impl PinTriple {
                 return Vec::new();
             }
         }
-        p
+        dedup_polygon(p)
     }
 
     /// `P(θ)`: the relative heights whose maximum ICS, with the fraction
@@ -491,6 +507,21 @@ impl PinTriple {
         let lift = -(0.0f64.min(eta.x).min(eta.y));
         ([lift, eta.x + lift, eta.y + lift], lift)
     }
+}
+
+/// A polygon without repeated consecutive vertices (clipping leaves them).
+pub(crate) fn dedup_polygon(p: Vec<Point2>) -> Vec<Point2> {
+    let scale = 1.0 + p.iter().map(|v| v.coords.norm()).fold(0.0, Real::max);
+    let mut out: Vec<Point2> = Vec::with_capacity(p.len());
+    for v in p {
+        if out.last().is_none_or(|l| (v - l).norm() > 1e-12 * scale) {
+            out.push(v);
+        }
+    }
+    while out.len() > 1 && (out[0] - out[out.len() - 1]).norm() <= 1e-12 * scale {
+        out.pop();
+    }
+    out
 }
 
 /// Plate positions (world units) of a triple's pins.
@@ -1158,7 +1189,14 @@ impl IcsuGraph {
             if lo <= 1e-6 {
                 return None;
             }
-            cur += (to - cur) * lo;
+            // Keep part of the step in reserve so that the configuration
+            // being captured is well inside the new region, not on a wall.
+            let step = 0.7 * lo;
+            let next = cur + (to - cur) * step;
+            if !self.captures(n, &next, &c) {
+                return None;
+            }
+            cur = next;
             out.push(cur);
         }
         None

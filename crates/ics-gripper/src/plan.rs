@@ -566,6 +566,21 @@ impl Planning {
     /// move within a triple could not be expanded).
     pub fn plan(&self, from: &Endpoint, to: &Endpoint) -> Option<Vec<PlanStep>> {
         let path = self.digraph.shortest_path(from.node, to.node)?;
+        self.expand(&path, from, to)
+    }
+
+    /// Expand a path of the graph (consecutive nodes joined by edges, from
+    /// `from.node` to `to.node`) into steps.
+    pub fn expand(&self, path: &[usize], from: &Endpoint, to: &Endpoint) -> Option<Vec<PlanStep>> {
+        if path.first() != Some(&from.node) || path.last() != Some(&to.node) {
+            return None;
+        }
+        if path
+            .windows(2)
+            .any(|w| !self.digraph.successors(w[0]).contains(&(w[1] as u32)))
+        {
+            return None;
+        }
         match &self.graph {
             PlanningGraph::Discrete(g) => Some(
                 path.iter()
@@ -584,7 +599,7 @@ impl Planning {
                     })
                     .collect(),
             ),
-            PlanningGraph::Icsu(g) => self.expand_icsu(g, &path, from, to),
+            PlanningGraph::Icsu(g) => self.expand_icsu(g, path, from, to),
         }
     }
 

@@ -5,7 +5,8 @@ use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::{Point3, Real, Vector3};
 use ics_core::shapes;
 use ics_gripper::{
-    all_pairs, dominance_pairs, enumerate_grasps, CaptureGraph, EdgeMethod, GripperParams, Pruning,
+    all_pairs, dominance_pairs, enumerate_grasps, CaptureGraph, EdgeMethod, GripperParams,
+    IcsModel, Pruning,
 };
 use proptest::prelude::*;
 
@@ -53,7 +54,14 @@ fn small_case() -> (ConvexPolyhedron, GripperParams, CaptureGraph) {
     let grasps = enumerate_grasps(&part, &p, Pruning::Full, &|_| {})
         .unwrap()
         .grasps;
-    let g = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::Dominance);
+    let g = CaptureGraph::build(
+        &part,
+        &p,
+        &grasps,
+        EdgeMethod::Dominance,
+        IcsModel::Thesis,
+        0.0,
+    );
     (part, p, g)
 }
 
@@ -91,8 +99,22 @@ fn in_free_space_3d(part: &ConvexPolyhedron, g: &CaptureGraph, a: usize, b: usiz
 fn dominance_graph_equals_all_pairs_graph() {
     let (part, p, g) = small_case();
     let grasps = g.grasps.clone();
-    let h = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::AllPairs);
-    let d = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::DivideAndConquer);
+    let h = CaptureGraph::build(
+        &part,
+        &p,
+        &grasps,
+        EdgeMethod::AllPairs,
+        IcsModel::Thesis,
+        0.0,
+    );
+    let d = CaptureGraph::build(
+        &part,
+        &p,
+        &grasps,
+        EdgeMethod::DivideAndConquer,
+        IcsModel::Thesis,
+        0.0,
+    );
     assert_eq!(g.nodes, h.nodes);
     let a: Vec<_> = g.edges().collect();
     let b: Vec<_> = h.edges().collect();
@@ -137,7 +159,14 @@ fn plans_are_valid_step_by_step() {
     let grasps = enumerate_grasps(&part, &p, Pruning::Full, &|_| {})
         .unwrap()
         .grasps;
-    let g = CaptureGraph::build(&part, &p, &grasps, EdgeMethod::Dominance);
+    let g = CaptureGraph::build(
+        &part,
+        &p,
+        &grasps,
+        EdgeMethod::Dominance,
+        IcsModel::Thesis,
+        0.0,
+    );
     // The thesis's 5×5 test: 33,868 configurations; ours is comparable.
     assert!(
         g.stats.nodes > 30_000 && g.stats.edges > 100_000,

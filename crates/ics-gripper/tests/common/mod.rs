@@ -6,9 +6,30 @@
 
 #![allow(dead_code)]
 
-use ics_core::geometry::{point_face_distance, segment_segment_distance3, ConvexPolyhedron};
+use ics_core::geometry::{point_segment_distance3, segment_segment_distance3, ConvexPolyhedron};
 use ics_core::math::{rot_z, Point3, Pose3, Real, Vector3};
 use std::collections::HashSet;
+
+/// Distance from `p` to a convex face (vertex loop, unit normal).
+fn point_face_distance(p: &Point3, face: &[Point3], normal: &Vector3) -> Real {
+    let h = normal.dot(&(p - face[0]));
+    let q = p - normal * h;
+    let n = face.len();
+    let (mut pos, mut neg) = (false, false);
+    for k in 0..n {
+        let s = (face[(k + 1) % n] - face[k])
+            .cross(&(q - face[k]))
+            .dot(normal);
+        pos |= s > 0.0;
+        neg |= s < 0.0;
+    }
+    if !(pos && neg) {
+        return h.abs();
+    }
+    (0..n)
+        .map(|k| point_segment_distance3(p, &face[k], &face[(k + 1) % n]))
+        .fold(Real::INFINITY, Real::min)
+}
 
 /// Distance from the segment `[a, b]` to the convex polyhedron (0 when
 /// they meet).
@@ -146,13 +167,17 @@ impl Scene {
         let periodic = theta.1 - theta.0 >= 2.0 * std::f64::consts::PI - 1e-12;
         let dx = 2.0 * half / n as Real;
         let dt = (theta.1 - theta.0) / nt as Real;
-        let arm = self.arm() + half * std::f64::consts::SQRT_2;
-        let m = 0.5 * dx * std::f64::consts::SQRT_2 + 0.5 * dt * arm + 0.125 * dt * dt * arm;
+        let arm0 = self.arm();
         let (x0, y0) = (start[0] - half, start[1] - half);
         let free = |i: usize, j: usize, k: usize| {
             let x = x0 + (i as Real + 0.5) * dx;
             let y = y0 + (j as Real + 0.5) * dx;
             let t = theta.0 + (k as Real + 0.5) * dt;
+            // Over the cell a pin moves relative to the part by at most the
+            // translation's half-diagonal plus the rotation's arc at the
+            // pin's distance from the (translated) rotation centre.
+            let arm = arm0 + x.hypot(y) + 0.5 * dx * std::f64::consts::SQRT_2;
+            let m = 0.5 * dx * std::f64::consts::SQRT_2 + 0.5 * dt * arm + 0.125 * dt * dt * arm;
             let c = self.clearance(x, y, t);
             if strict {
                 c >= m
