@@ -25,7 +25,7 @@ pub struct ManipulateBench {
         default_value = "tetrahedron,decahedron,data/parts/irregular_tetrahedron.off,data/parts/overhang.off"
     )]
     pub parts: String,
-    /// Models (comma-separated from thesis, exact, icsu-thesis, icsu)
+    /// Models (comma-separated from thesis, exact, icsu-thesis, icsu-uncaged, icsu)
     #[arg(long, default_value = "thesis,exact,icsu-thesis,icsu")]
     pub models: String,
     /// Starts sampled for the distribution of shortest-plan lengths
@@ -78,8 +78,9 @@ fn model(name: &str) -> anyhow::Result<Model> {
             false,
         ),
         "icsu" => m("ICSU, exact + caged", Planner::Icsu, IcsModel::Exact, true),
+        "icsu-uncaged" => m("ICSU, exact, no cages", Planner::Icsu, IcsModel::Exact, false),
         other => crate::bad_input!(
-            "--models: unknown model '{other}' (expected thesis, exact, icsu-thesis or icsu)"
+            "--models: unknown model '{other}' (expected thesis, exact, icsu-thesis, icsu-uncaged or icsu)"
         ),
     })
 }
