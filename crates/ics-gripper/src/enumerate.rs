@@ -26,7 +26,7 @@ use ics_core::lattice::{scan_halfplanes2, scan_shells2, CircularShell, IndexBox,
 use ics_core::math::{rot_z, Matrix2, Matrix3, Point2, Point3, Pose3, Real, Vector2, Vector3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 /// Counts reported with a grasp enumeration.
 #[derive(
@@ -117,8 +117,8 @@ pub fn face_quadruples(part: &ConvexPolyhedron, params: &GripperParams) -> (Vec<
 }
 
 /// [`enumerate_grasps`] as a stream: every grasp is passed to `emit`, in
-/// the same order, as soon as its batch of quadruples is done, so memory
-/// stays bounded by one batch whatever the grid (thesis §4.3.2). `progress`
+/// the same order, as soon as its chunk of pin-2 positions is done, so
+/// memory stays bounded whatever the grid (thesis §4.3.2). `progress`
 /// receives the number of face quadruples done.
 ///
 /// ```
@@ -136,6 +136,22 @@ pub fn for_each_grasp(
     progress: &(dyn Fn(usize) + Sync),
     emit: &mut dyn FnMut(Grasp),
 ) -> Result<GraspCounts, GripperError> {
+    let never = AtomicBool::new(false);
+    for_each_grasp_cancellable(part, params, pruning, progress, emit, &never)
+}
+
+/// [`for_each_grasp`] that stops early once `cancel` is set (checked
+/// before each face quadruple; used by the Python module to honour
+/// Ctrl-C). After a cancellation the counts and the grasps emitted cover
+/// only the quadruples done.
+pub fn for_each_grasp_cancellable(
+    part: &ConvexPolyhedron,
+    params: &GripperParams,
+    pruning: Pruning,
+    progress: &(dyn Fn(usize) + Sync),
+    emit: &mut dyn FnMut(Grasp),
+    cancel: &AtomicBool,
+) -> Result<GraspCounts, GripperError> {
     params.validate()?;
     let (quads, total) = face_quadruples(part, params);
     let mut counts = GraspCounts {
@@ -144,108 +160,134 @@ pub fn for_each_grasp(
         ..Default::default()
     };
     let done = AtomicUsize::new(0);
-    let batch = 4 * rayon::current_num_threads().max(1);
-    for chunk in quads.chunks(batch) {
-        let results: Vec<(Vec<Grasp>, GraspCounts)> = chunk
-            .par_iter()
-            .map(|q| {
-                let r = grasps_of_quadruple(part, q, params, pruning);
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                r
-            })
-            .collect();
-        for (g, c) in results {
-            counts += c;
-            g.into_iter().for_each(&mut *emit);
+    // Pin 2 positions are processed in chunks, in parallel, and emitted in
+    // order: memory stays bounded by one chunk whatever the grid.
+    let chunk = 16 * rayon::current_num_threads().max(1);
+    for q in &quads {
+        if cancel.load(Ordering::Relaxed) {
+            break;
         }
+        let Some(work) = QuadWork::new(part, q, params, pruning) else {
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            continue;
+        };
+        let mut pin2s = work.pin2_candidates();
+        pin2s.sort_unstable();
+        for c in pin2s.chunks(chunk) {
+            if cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            let results: Vec<(Vec<Grasp>, GraspCounts)> = c
+                .par_iter()
+                .map(|&p2| {
+                    let mut out = Vec::new();
+                    let mut cnt = GraspCounts::default();
+                    work.grasps_for_pin2(p2, &mut out, &mut cnt);
+                    // Grasp order: pin 2's cell, its height, then pin 3.
+                    out.sort_by_key(|g| g.pins);
+                    cnt.grasps = out.len() as u64;
+                    (out, cnt)
+                })
+                .collect();
+            for (g, cnt) in results {
+                counts += cnt;
+                g.into_iter().for_each(&mut *emit);
+            }
+        }
+        progress(done.fetch_add(1, Ordering::Relaxed) + 1);
     }
     Ok(counts)
 }
 
-/// Candidate pin positions and the final checks for one quadruple.
-pub(crate) fn grasps_of_quadruple(
-    part: &ConvexPolyhedron,
-    q: &Quadruple,
-    params: &GripperParams,
-    pruning: Pruning,
-) -> (Vec<Grasp>, GraspCounts) {
-    let scale = part.diameter().max(params.pitch);
-    let tau = params.tol.length_at(scale);
-    let mut counts = GraspCounts::default();
-    let mut out = Vec::new();
-    for_each_candidate(part, q, params, pruning, |cells| {
-        counts.candidates += 1;
-        heights_for_positions(q, params, tau, cells, &mut out, &mut counts);
-    });
-    out.sort_by_key(|g| g.pins);
-    counts.grasps = out.len() as u64;
-    (out, counts)
+/// One face quadruple ready for the pin scans: the distance ranges of its
+/// (sub-)faces, the lattice, and the tolerances.
+struct QuadWork<'a> {
+    q: &'a Quadruple,
+    params: &'a GripperParams,
+    ranges: Option<[DistanceRange; 3]>,
+    tau: Real,
+    r: i64,
+    bounds: IndexBox<2>,
+    lat: Lattice2,
 }
 
-/// Steps 2–3 of §4.3.2 for one quadruple: every pin-position triple
-/// (`[column, row]` of the three pins, pin 1 at the origin, two pins never
-/// in one hole, the triple fitting on the plate) that survives the pruning
-/// mode. Also the source of the pin triples of ICSU planning (§4.5), since
-/// the pruning does not depend on the pin heights.
-pub(crate) fn for_each_candidate(
-    part: &ConvexPolyhedron,
-    q: &Quadruple,
-    params: &GripperParams,
-    pruning: Pruning,
-    mut f: impl FnMut([[i64; 2]; 3]),
-) {
-    let scale = part.diameter().max(params.pitch);
-    let widen = 1e-6 * scale;
-    let ranges: Option<[DistanceRange; 3]> = match pruning {
-        Pruning::None => None,
-        Pruning::Shells => {
-            let p = |i: usize| &q.pins[i].polygon;
-            Some([
-                polygon_polygon_distance_range2(p(0), p(1)).widened(widen),
-                polygon_polygon_distance_range2(p(0), p(2)).widened(widen),
-                polygon_polygon_distance_range2(p(1), p(2)).widened(widen),
-            ])
-        }
-        Pruning::Full => match equilibrium_subfaces(q, 1e-7 * scale) {
-            None => return,
-            Some(s) => Some([
-                polygon_polygon_distance_range2(&s[0], &s[1]).widened(widen),
-                polygon_polygon_distance_range2(&s[0], &s[2]).widened(widen),
-                polygon_polygon_distance_range2(&s[1], &s[2]).widened(widen),
-            ]),
-        },
-    };
-    let r = params.grid as i64 - 1;
-    let bounds = IndexBox::<2>::symmetric(r);
-    let lat = Lattice2 {
-        spacing: [params.pitch, params.pitch],
-        origin: [0.0, 0.0],
-    };
-    let mut pin2s: Vec<[i64; 2]> = Vec::new();
-    match &ranges {
-        None => {
-            for j in -r..=r {
-                for i in -r..=r {
-                    pin2s.push([i, j]);
+impl<'a> QuadWork<'a> {
+    /// `None` when the equilibrium LP (P+S pruning) rejects the quadruple.
+    fn new(
+        part: &ConvexPolyhedron,
+        q: &'a Quadruple,
+        params: &'a GripperParams,
+        pruning: Pruning,
+    ) -> Option<Self> {
+        let scale = part.diameter().max(params.pitch);
+        let tau = params.tol.length_at(scale);
+        let widen = 1e-6 * scale;
+        let ranges: Option<[DistanceRange; 3]> = match pruning {
+            Pruning::None => None,
+            Pruning::Shells => {
+                let p = |i: usize| &q.pins[i].polygon;
+                Some([
+                    polygon_polygon_distance_range2(p(0), p(1)).widened(widen),
+                    polygon_polygon_distance_range2(p(0), p(2)).widened(widen),
+                    polygon_polygon_distance_range2(p(1), p(2)).widened(widen),
+                ])
+            }
+            Pruning::Full => {
+                let s = equilibrium_subfaces(q, 1e-7 * scale)?;
+                Some([
+                    polygon_polygon_distance_range2(&s[0], &s[1]).widened(widen),
+                    polygon_polygon_distance_range2(&s[0], &s[2]).widened(widen),
+                    polygon_polygon_distance_range2(&s[1], &s[2]).widened(widen),
+                ])
+            }
+        };
+        let r = params.grid as i64 - 1;
+        Some(QuadWork {
+            q,
+            params,
+            ranges,
+            tau,
+            r,
+            bounds: IndexBox::<2>::symmetric(r),
+            lat: Lattice2 {
+                spacing: [params.pitch, params.pitch],
+                origin: [0.0, 0.0],
+            },
+        })
+    }
+
+    /// Pin 2 positions relative to pin 1 (step 2 of §4.3.2).
+    fn pin2_candidates(&self) -> Vec<[i64; 2]> {
+        let r = self.r;
+        let mut pin2s: Vec<[i64; 2]> = Vec::new();
+        match &self.ranges {
+            None => {
+                for j in -r..=r {
+                    for i in -r..=r {
+                        pin2s.push([i, j]);
+                    }
                 }
             }
+            Some(d) => {
+                scan_shells2(
+                    &[CircularShell::new(Point2::origin(), d[0].min, d[0].max)],
+                    &self.lat,
+                    &self.bounds,
+                    |p| pin2s.push(p),
+                );
+            }
         }
-        Some(d) => {
-            scan_shells2(
-                &[CircularShell::new(Point2::origin(), d[0].min, d[0].max)],
-                &lat,
-                &bounds,
-                |p| pin2s.push(p),
-            );
-        }
+        pin2s.retain(|p| *p != [0, 0]);
+        pin2s
     }
-    let mut pin3s: Vec<[i64; 2]> = Vec::new();
-    for p2 in pin2s {
-        if p2 == [0, 0] {
-            continue;
-        }
-        pin3s.clear();
-        match &ranges {
+
+    /// The pin-position triples with pin 2 at `p2` (step 3 of §4.3.2): pin
+    /// 3 in the intersection of two shells, two pins never in one hole, the
+    /// triple fitting on the plate.
+    fn triples_for_pin2(&self, p2: [i64; 2]) -> Vec<[[i64; 2]; 3]> {
+        let r = self.r;
+        let mut pin3s: Vec<[i64; 2]> = Vec::new();
+        match &self.ranges {
             None => {
                 for j in -r..=r {
                     for i in -r..=r {
@@ -254,30 +296,57 @@ pub(crate) fn for_each_candidate(
                 }
             }
             Some(d) => {
-                let c2 = lat.point(p2);
+                let c2 = self.lat.point(p2);
                 scan_shells2(
                     &[
                         CircularShell::new(Point2::origin(), d[1].min, d[1].max),
                         CircularShell::new(c2, d[2].min, d[2].max),
                     ],
-                    &lat,
-                    &bounds,
+                    &self.lat,
+                    &self.bounds,
                     |p| pin3s.push(p),
                 );
             }
         }
-        for &p3 in &pin3s {
-            if p3 == [0, 0] || p3 == p2 {
-                continue;
-            }
-            let span = |a: usize| {
-                let v = [0, p2[a], p3[a]];
-                v.iter().max().expect("3") - v.iter().min().expect("3")
-            };
-            if span(0) > r || span(1) > r {
-                continue;
-            }
-            f([[0, 0], p2, p3]);
+        pin3s
+            .into_iter()
+            .filter(|&p3| {
+                let span = |a: usize| {
+                    let v = [0, p2[a], p3[a]];
+                    v.iter().max().expect("3") - v.iter().min().expect("3")
+                };
+                p3 != [0, 0] && p3 != p2 && span(0) <= r && span(1) <= r
+            })
+            .map(|p3| [[0, 0], p2, p3])
+            .collect()
+    }
+
+    /// Every grasp with pin 2 at `p2`: pin 3 positions (step 3), then the
+    /// heights (steps 4–6).
+    fn grasps_for_pin2(&self, p2: [i64; 2], out: &mut Vec<Grasp>, counts: &mut GraspCounts) {
+        for cells in self.triples_for_pin2(p2) {
+            counts.candidates += 1;
+            heights_for_positions(self.q, self.params, self.tau, cells, out, counts);
+        }
+    }
+}
+
+/// Steps 2–3 of §4.3.2 for one quadruple: every pin-position triple that
+/// survives the pruning mode. Also the source of the pin triples of ICSU
+/// planning (§4.5), since the pruning does not depend on the pin heights.
+pub(crate) fn for_each_candidate(
+    part: &ConvexPolyhedron,
+    q: &Quadruple,
+    params: &GripperParams,
+    pruning: Pruning,
+    mut f: impl FnMut([[i64; 2]; 3]),
+) {
+    let Some(w) = QuadWork::new(part, q, params, pruning) else {
+        return;
+    };
+    for p2 in w.pin2_candidates() {
+        for cells in w.triples_for_pin2(p2) {
+            f(cells);
         }
     }
 }

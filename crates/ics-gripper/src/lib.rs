@@ -48,7 +48,10 @@ mod verify;
 
 pub use caged::{CageTriple, CAGE_SPREAD};
 pub use dominance::{all_pairs, dominance_pairs, dominance_pairs_with, DominanceScratch};
-pub use enumerate::{enumerate_grasps, face_quadruples, for_each_grasp, GraspCounts, GraspSet};
+pub use enumerate::{
+    enumerate_grasps, face_quadruples, for_each_grasp, for_each_grasp_cancellable, GraspCounts,
+    GraspSet,
+};
 pub use error::GripperError;
 pub use exact::{ExactModel, ExactOpening, GrownPart, IcsModel, DIRECTION_SPACING};
 pub use frame::{BottomFrame, PinFace, Quadruple};
