@@ -58,10 +58,10 @@ pub use frame::{BottomFrame, PinFace, Quadruple};
 pub use graph::{CaptureGraph, Config, EdgeMethod, GraphStats, Node, SMALL_PAIR};
 pub use grasp::Grasp;
 pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
-pub use icsu::HeightSample;
 pub use icsu::{
     Affine2, Capture, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PieceHeights, PinTriple,
 };
+pub use icsu::{HeightSample, MIN_SPAN, ROBUST};
 pub use params::{GripperParams, Pruning};
 pub use plan::{
     Endpoint, EndpointReport, ManipulationCounts, ManipulationOptions, ManipulationReport,

@@ -140,7 +140,9 @@ fn icsu_membership_checked_by_sampling_heights() {
 }
 
 /// Every discrete grasp's relative heights lie in its triple's immobilizing
-/// heights `P(θ₀)`, with the same immobilizing configuration.
+/// heights `P(θ₀)`, with the same immobilizing configuration — or its
+/// triple is not used because no heights reach the smallest usable span
+/// (`MIN_SPAN`), and then neither does the grasp's own span.
 #[test]
 fn discrete_grasps_lie_in_their_triples() {
     let part = shapes::builtin_tetrahedron();
@@ -154,11 +156,19 @@ fn discrete_grasps_lie_in_their_triples() {
         .unwrap()
         .grasps;
     let mut n = 0;
+    let mut unused = 0;
     for gr in &grasps {
         let Some((ti, t)) = g.triples.iter().enumerate().find(|(_, t)| {
             t.cells == gr.cells() && t.pin_faces == gr.pin_faces && t.bottom_face == gr.bottom_face
         }) else {
-            panic!("grasp without its triple: {gr:?}");
+            let ics = GraspIcs::new(&part, gr, &p).unwrap();
+            let span = ics.delta_star - ics.delta0;
+            assert!(
+                span < ics_gripper::MIN_SPAN * p.pitch + 1e-9,
+                "grasp of an unused triple with span {span}: {gr:?}"
+            );
+            unused += 1;
+            continue;
         };
         let s = p.height_step;
         let eta = Point2::new(
@@ -189,7 +199,10 @@ fn discrete_grasps_lie_in_their_triples() {
         assert!((ics_core::math::wrap_angle(c[2] - gr.theta)).abs() < 1e-9);
         n += 1;
     }
-    assert!(n > 1000, "{n}");
+    assert!(
+        n > 1000 && unused * 5 < n,
+        "{n} in triples, {unused} in unused ones"
+    );
 }
 
 /// Switches from the 3D geometry: with the part at the witness (immobilized
