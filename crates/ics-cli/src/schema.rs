@@ -12,7 +12,7 @@ pub fn all() -> Vec<(&'static str, Schema)> {
     let mut v = vec![
         (
             "part-show",
-            schema_for!(Document<'static, crate::cmd::part::PartShow>),
+            schema_for!(Document<'static, ics_core::report::PartShow>),
         ),
         (
             "part-list",
@@ -29,6 +29,34 @@ pub fn all() -> Vec<(&'static str, Schema)> {
         (
             "manipulate",
             schema_for!(Document<'static, ics_gripper::ManipulationReport>),
+        ),
+        (
+            "robots-grasp",
+            schema_for!(Document<'static, ics_robots::report::GraspReport>),
+        ),
+        (
+            "robots-plan",
+            schema_for!(Document<'static, ics_robots::report::PlanReport>),
+        ),
+        (
+            "robots-micad",
+            schema_for!(Document<'static, ics_robots::report::MicadReport>),
+        ),
+        (
+            "robots-follow",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
+        (
+            "robots-navigate",
+            schema_for!(Document<'static, ics_robots::report::NavigationReport>),
+        ),
+        (
+            "jamming",
+            schema_for!(Document<'static, ics_friction::report::JammingReport>),
+        ),
+        (
+            "jamming-four-robots",
+            schema_for!(Document<'static, ics_friction::report::FourRobotReport>),
         ),
     ];
     for (name, s) in v.iter_mut() {

@@ -14,6 +14,10 @@ pub enum BenchCommand {
     Fixture(super::bench_fixture::FixtureBench),
     /// §3.4.3: the eigen pose solver against homotopy continuation (and PHCpack with --phc)
     Pose(super::bench_fixture::PoseBench),
+    /// Ch. 6: MICaD time per edge triple, navigation of the demo scene and of the same scene with 1,000 obstacle edges
+    Robots(super::bench_robots::RobotsBench),
+    /// Issue 11: physics checks at full sample counts (gripper closings, robot plans, jam table)
+    Simulate(super::bench_simulate::SimulateBench),
     /// Loading real-size meshes: a 1M-triangle CAD-like STL (target < 5 s)
     Load(super::bench_load::LoadBench),
     /// Serialization throughput of the typed results (JSON and JSONL)
@@ -28,6 +32,8 @@ pub fn run(c: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Manipulate(a) => super::bench_manipulate::manipulate(a),
         BenchCommand::Fixture(a) => super::bench_fixture::fixture(a),
         BenchCommand::Pose(a) => super::bench_fixture::pose(a),
+        BenchCommand::Robots(a) => super::bench_robots::robots(a),
+        BenchCommand::Simulate(a) => super::bench_simulate::simulate(a),
         BenchCommand::Load(a) => super::bench_load::run(a),
         BenchCommand::Output(a) => super::bench_output::run(a),
         BenchCommand::Jamming(a) => super::bench_jamming::jamming(a),

@@ -7,6 +7,8 @@ pub mod bench_jamming;
 pub mod bench_load;
 pub mod bench_manipulate;
 pub mod bench_output;
+pub mod bench_robots;
+pub mod bench_simulate;
 pub mod demo;
 pub mod fixture;
 pub mod grasp;
@@ -16,5 +18,7 @@ pub mod mobility;
 pub mod part;
 pub mod robots;
 pub mod schema;
+pub mod simulate;
+pub mod view;
 
 pub use crate::opts::parse_reals;

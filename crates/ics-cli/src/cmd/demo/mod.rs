@@ -9,6 +9,9 @@ mod manipulate;
 mod mobility;
 mod parts;
 mod robots;
+mod robots_ch6;
+mod simulate;
+mod viewer;
 
 use crate::report::Report;
 use clap::Args;
@@ -29,7 +32,7 @@ pub struct DemoArgs {
 pub fn run(a: DemoArgs) -> anyhow::Result<()> {
     let mut report = Report::new(&a.out)?;
     type SectionFn = fn(&mut Report) -> anyhow::Result<()>;
-    let sections: [(&str, SectionFn); 8] = [
+    let sections: [(&str, SectionFn); 11] = [
         ("parts", parts::section),
         ("mobility theory", mobility::section),
         ("scan conversion and solvers", core::section),
@@ -38,6 +41,9 @@ pub fn run(a: DemoArgs) -> anyhow::Result<()> {
         ("in-hand manipulation", manipulate::section),
         ("three disc robots", robots::section),
         ("friction", friction::section),
+        ("capture discs and navigation", robots_ch6::section),
+        ("physics checks", simulate::section),
+        ("viewer", viewer::section),
     ];
     for (name, f) in sections {
         let t = Instant::now();
