@@ -200,8 +200,20 @@ export function readGrasps(result, extra = {}) {
 }
 
 function readConfig(c, what) {
-  // Before issue 10: {bottom_face, x, y, theta, rotation, translation};
-  // the conventions may nest the pose as {pose: {rotation, translation}}.
+  // Since issue 14: {bottom_face, pose: Pose2, part_pose: Pose3}. Before
+  // issue 10: {bottom_face, x, y, theta, rotation, translation}; the
+  // conventions may also nest the 3D pose as {pose: {rotation, translation}}.
+  if (c.part_pose) {
+    const p2 = need(c, 'pose', what);
+    const t = vec(need(p2, 'translation', `${what}.pose`), 2, `${what}.pose.translation`);
+    return {
+      bottomFace: c.bottom_face,
+      x: t[0],
+      y: t[1],
+      theta: num(need(p2, 'theta', `${what}.pose`), `${what}.pose.theta`),
+      pose: readPose3(c.part_pose, `${what}.part_pose`),
+    };
+  }
   const pose = c.pose ? readPose3(c.pose, `${what}.pose`) : readPose3(c, what);
   return {
     bottomFace: c.bottom_face,
@@ -214,7 +226,8 @@ function readConfig(c, what) {
 
 /** `ics manipulate --json`. */
 export function readManipulation(result) {
-  const plan = result.plan;
+  // `steps` since issue 14 (`plan` before).
+  const plan = Array.isArray(result.steps) ? result.steps : result.plan;
   if (!Array.isArray(plan) || plan.length === 0) {
     throw new ReadError('no plan (the goal was unreachable): nothing to animate');
   }
@@ -225,7 +238,7 @@ export function readManipulation(result) {
     device: readDevice(need(result, 'gripper', 'result'), 'gripper'),
     start: readConfig(from, 'from.config'),
     steps: plan.map((s, k) => {
-      const what = `plan[${k}]`;
+      const what = `steps[${k}]`;
       return {
         node: s.node,
         pins: points(need(s, 'pins', what), 3, `${what}.pins`),

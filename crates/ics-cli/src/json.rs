@@ -1,8 +1,8 @@
-//! Legacy helpers for the hand-built JSON still used by `ics fixture` and
-//! `ics manipulate` until they print typed reports (issue 10); new code
+//! Legacy helpers for the hand-built JSON still used by `ics fixture`
+//! until it prints a typed report (issue 10); new code
 //! prints typed results through [`crate::out`].
 
-use ics_core::math::{Matrix3, Point3, Real, Vector3};
+use ics_core::math::{Point3, Real};
 use serde_json::{json, Value};
 
 /// Round for output: 12 significant digits, so that the JSON is stable and
@@ -27,18 +27,6 @@ pub fn num(x: Real) -> Value {
 /// `[x, y, z]`
 pub fn p3(p: &Point3) -> Value {
     json!([num(p.x), num(p.y), num(p.z)])
-}
-/// `[x, y, z]`
-pub fn v3(v: &Vector3) -> Value {
-    json!([num(v.x), num(v.y), num(v.z)])
-}
-/// Row-major `[[..],[..],[..]]`.
-pub fn m3(m: &Matrix3) -> Value {
-    json!([
-        [num(m[(0, 0)]), num(m[(0, 1)]), num(m[(0, 2)])],
-        [num(m[(1, 0)]), num(m[(1, 1)]), num(m[(1, 2)])],
-        [num(m[(2, 0)]), num(m[(2, 1)]), num(m[(2, 2)])]
-    ])
 }
 
 /// Pretty JSON with arrays of scalars kept on one line (vertices, cells,

@@ -109,6 +109,12 @@ fn in_hand_plan_every_step_ends_at_its_planned_pose() {
         &[
             "manipulate",
             "tetrahedron",
+            "--planner",
+            "discrete",
+            "--ics",
+            "thesis",
+            "--margin",
+            "0",
             "--from",
             "node:11446",
             "--to",
@@ -119,7 +125,7 @@ fn in_hand_plan_every_step_ends_at_its_planned_pose() {
         &j,
     );
     let plan: serde_json::Value = serde_json::from_slice(&std::fs::read(&j).unwrap()).unwrap();
-    let n = plan["plan"].as_array().unwrap().len();
+    let n = plan["steps"].as_array().unwrap().len();
     assert!(n > 10);
     let v = simulate(&j, &["--samples", "2"]);
     assert_eq!(v["scenario"], "in_hand_plan");

@@ -861,6 +861,32 @@ impl ExactModel {
         ics: &GraspIcs,
         steps: usize,
     ) -> ExactOpening {
+        self.search(q, pos, h, ics, steps, true)
+    }
+
+    /// Only the certified opening of [`Self::opening_with`] (the same
+    /// value): the search for the C1-only estimate `bounded` is skipped,
+    /// which is what the ICSU height samples need (§4.5).
+    pub fn certified_opening(
+        &self,
+        q: &Quadruple,
+        pos: &[[Real; 2]; 3],
+        h: &[Real; 3],
+        ics: &GraspIcs,
+        steps: usize,
+    ) -> Real {
+        self.search(q, pos, h, ics, steps, false).certified
+    }
+
+    fn search(
+        &self,
+        q: &Quadruple,
+        pos: &[[Real; 2]; 3],
+        h: &[Real; 3],
+        ics: &GraspIcs,
+        steps: usize,
+        want_bounded: bool,
+    ) -> ExactOpening {
         let scale = 1.0 + pos.iter().map(|p| p[0].abs() + p[1].abs()).sum::<Real>();
         let t0 = ics.vertices(ics.delta0, ics.theta0)[0];
         let w = self.window;
@@ -952,7 +978,7 @@ impl ExactModel {
             (lo, lo_strip)
         };
         let (certified, strip) = search(thesis, true);
-        let bounded = if c2_failed.get() {
+        let bounded = if want_bounded && c2_failed.get() {
             search(certified, false).0
         } else {
             certified

@@ -428,7 +428,7 @@ impl PinTriple {
         for s in &mut self.samples {
             let h = [0.0, s.eta.x, s.eta.y];
             if let Some(ics) = GraspIcs::from_pins(q, &pos, &h) {
-                s.opening = exact.opening_with(q, &pos, &h, &ics, 4).certified;
+                s.opening = exact.certified_opening(q, &pos, &h, &ics, 4);
                 let span = s.opening - (s.offset - self.amplitude);
                 self.half_range = self.half_range.max(arc_half_width(self.amplitude, span));
             }

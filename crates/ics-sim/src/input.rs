@@ -126,9 +126,14 @@ fn pins(v: &Value, ctx: &str) -> Result<[[i64; 3]; 3], InputError> {
             return bad(format!("{ctx}: a pin is [column, row, height]"));
         }
         for (k, x) in b.iter().enumerate() {
+            // Integers, possibly written as integral reals (heights are
+            // reals in `ics manipulate` since issue 14).
             out[i][k] = x
                 .as_i64()
-                .ok_or_else(|| InputError(format!("{ctx}: pin entries are integers")))?;
+                .or_else(|| x.as_f64().filter(|f| f.fract() == 0.0).map(|f| f as i64))
+                .ok_or_else(|| {
+                    InputError(format!("{ctx}: pin entries are integers (discrete heights)"))
+                })?;
         }
     }
     Ok(out)
@@ -262,21 +267,42 @@ pub fn grasps(v: &Value) -> Result<GripperInput<Vec<(usize, PinSetting)>>, Input
 pub fn in_hand_plan(v: &Value) -> Result<GripperInput<Vec<PinSetting>>, InputError> {
     let part = polyhedron(v)?;
     let params = gripper(v)?;
-    let plan = get(v, "plan", "result")?;
+    // Since issue 14 the plan is `steps` and `model` names the planner; the
+    // replay here is of discrete plans on the thesis's regions.
+    let margin = match v.get("model") {
+        Some(m) if !m.is_null() => {
+            let planner = m.get("planner").and_then(Value::as_str).unwrap_or("");
+            let ics = m.get("ics").and_then(Value::as_str).unwrap_or("");
+            if planner != "discrete" || ics != "thesis" {
+                return bad(format!(
+                    "the plan uses the {planner} planner on {ics} regions; ics simulate replays plans of `ics manipulate --planner discrete --ics thesis`"
+                ));
+            }
+            field(m, "margin", "model")?
+        }
+        _ => 0.0,
+    };
+    let plan = match v.get("steps").filter(|s| s.is_array()) {
+        Some(s) => s,
+        None => get(v, "plan", "result")?,
+    };
     if plan.is_null() {
-        return bad("the result has no plan (\"plan\": null: the goal was unreachable)");
+        return bad("the result has no plan (the goal was unreachable)");
     }
-    let plan = array(plan, "plan")?;
+    let plan = array(plan, "steps")?;
     let set = enumerate_grasps(&part, &params, Pruning::Full, &|_| {})
         .map_err(|e| InputError(format!("recomputing the grasps: {e}")))?;
     let scale = part.diameter().max(1.0);
     let mut out = Vec::new();
     for (k, e) in plan.iter().enumerate() {
-        let ctx = format!("plan[{k}]");
+        let ctx = format!("steps[{k}]");
         let abs = pins(get(e, "pins", &ctx)?, &ctx)?;
         let after = get(e, "pose_after", &ctx)?;
         let bottom = uint(after, "bottom_face", &ctx)?;
-        let theta = field(after, "theta", &ctx)?;
+        let (theta, part_pose) = match after.get("part_pose") {
+            Some(pp) => (field(get(after, "pose", &ctx)?, "theta", &ctx)?, pp),
+            None => (field(after, "theta", &ctx)?, after),
+        };
         let rel = abs.map(|p| [p[0] - abs[0][0], p[1] - abs[0][1], p[2] - abs[0][2]]);
         let found = set.grasps.iter().find(|g| {
             g.bottom_face == bottom
@@ -301,12 +327,13 @@ pub fn in_hand_plan(v: &Value) -> Result<GripperInput<Vec<PinSetting>>, InputErr
             lift: abs[0][2],
             planned,
         };
-        let file_pose = pose3(after, &ctx)?;
+        let file_pose = pose3(part_pose, &ctx)?;
         let close = field(e, "close_to", &ctx)?;
         let open = field(e, "open_to", &ctx)?;
         let tol = 1e-6 * scale;
-        if (close - s.delta0(&params)).abs() > tol
-            || (open - s.delta_star(&params)).abs() > tol
+        let (d0, ds) = (s.delta0(&params), s.delta_star(&params));
+        if (close - d0).abs() > tol
+            || (open - (d0 + (1.0 - margin) * (ds - d0))).abs() > tol
             || (file_pose.translation - planned.translation).norm() > tol
             || (file_pose.rotation - planned.rotation).norm() > 1e-6
         {
@@ -510,13 +537,14 @@ pub fn graph_plan(
             let gr = &g.grasps[nd.grasp as usize];
             let shift = Vector2::new(nd.cell[0] as Real, nd.cell[1] as Real) * g.params.pitch;
             let c = g.config(n);
+            let (cx, cy, ct) = (c.x(), c.y(), c.theta());
             PinSetting {
                 bottom_face: gr.bottom_face,
                 pins: gr.pins,
                 ics: g.ics[nd.grasp as usize].clone(),
                 shift,
                 lift: nd.lift as i64,
-                planned: FaceReader::new(part, gr.bottom_face).pose(c.x, c.y, c.theta),
+                planned: FaceReader::new(part, gr.bottom_face).pose(cx, cy, ct),
             }
         })
         .collect()

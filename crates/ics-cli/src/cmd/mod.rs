@@ -21,4 +21,3 @@ pub mod schema;
 pub mod simulate;
 pub mod view;
 
-pub use crate::opts::parse_reals;

@@ -131,20 +131,21 @@ pub struct FixtureResultIn {
     pub fixtures: Option<Vec<FixtureIn>>,
 }
 
-/// A configuration of `ics manipulate`.
+/// A configuration of `ics manipulate`: the planar pose of the bottom
+/// face's frame and the part's pose.
 #[derive(Deserialize, Debug)]
 pub struct ConfigIn {
-    /// Rotation of the part's pose.
-    pub rotation: [[f64; 3]; 3],
-    /// Translation of the part's pose.
-    pub translation: [f64; 3],
+    /// The planar pose.
+    pub pose: Pose2,
+    /// The part's pose.
+    pub part_pose: ics_core::math::Pose3,
 }
 
 /// One plan step of `ics manipulate`.
 #[derive(Deserialize, Debug)]
 pub struct ManipulateStepIn {
-    /// Absolute pins.
-    pub pins: [[i64; 3]; 3],
+    /// Absolute pins `[column, row, height]` (heights may be fractional).
+    pub pins: [[f64; 3]; 3],
     /// δ₀ of the step.
     pub close_to: f64,
     /// δ* of the step.
@@ -169,8 +170,8 @@ pub struct ManipulateResultIn {
     pub gripper: GripperIn,
     /// The start.
     pub from: EndpointIn,
-    /// The plan (`null` when the goal is unreachable).
-    pub plan: Option<Vec<ManipulateStepIn>>,
+    /// The plan.
+    pub steps: Option<Vec<ManipulateStepIn>>,
 }
 
 /// One robot step.

@@ -135,7 +135,7 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
         Kind::Manipulate => {
             let r: ManipulateResultIn = typed(source, &result, kind)?;
             extra::polyhedron(&r.part).map_err(|e| bad(source, e))?;
-            match &r.plan {
+            match &r.steps {
                 Some(p) if !p.is_empty() => {}
                 _ => {
                     return Err(bad(

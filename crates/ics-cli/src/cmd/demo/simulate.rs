@@ -70,7 +70,14 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
         figs.push_str(&figure("simulate/gripper-sinusoid.svg", "the same runs in the (θ, δ) plane: each run comes down to the minimum of the contact sinusoid (Fig. 4.8) as the jaws close"));
     }
     // A whole in-hand plan.
-    let graph = CaptureGraph::build(&part, &params, &grasps, EdgeMethod::Dominance);
+    let graph = CaptureGraph::build(
+        &part,
+        &params,
+        &grasps,
+        EdgeMethod::Dominance,
+        ics_gripper::IcsModel::Thesis,
+        0.0,
+    );
     let d = graph.distances(0);
     let far = (0..d.len())
         .filter(|&i| d[i] != u32::MAX)
