@@ -132,7 +132,9 @@ fn pins(v: &Value, ctx: &str) -> Result<[[i64; 3]; 3], InputError> {
                 .as_i64()
                 .or_else(|| x.as_f64().filter(|f| f.fract() == 0.0).map(|f| f as i64))
                 .ok_or_else(|| {
-                    InputError(format!("{ctx}: pin entries are integers (discrete heights)"))
+                    InputError(format!(
+                        "{ctx}: pin entries are integers (discrete heights)"
+                    ))
                 })?;
         }
     }

@@ -20,4 +20,3 @@ pub mod robots;
 pub mod schema;
 pub mod simulate;
 pub mod view;
-
