@@ -27,6 +27,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             schema_for!(Document<'static, ics_gripper::GraspReport>),
         ),
         (
+            "manipulate",
+            schema_for!(Document<'static, ics_gripper::ManipulationReport>),
+        ),
+        (
             "robots-grasp",
             schema_for!(Document<'static, ics_robots::report::GraspReport>),
         ),

@@ -3,7 +3,7 @@
 
 use crate::errors::{bad_input, internal};
 use crate::part::solid_arg;
-use crate::record::{document, line, to_py, value_of, Lazy};
+use crate::record::{document, line, to_py, Lazy};
 use crate::run::{run_long, Control};
 use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::Real;
@@ -416,8 +416,14 @@ impl PyCaptureGraph {
     }
     /// The configuration of node `n`: `bottom_face`, `x`, `y`, `theta`.
     fn config(&self, py: Python<'_>, n: usize) -> PyResult<Py<PyAny>> {
-        let n = self.node(n)?;
-        to_py(py, &value_of(&self.graph.config(n))?)
+        let c = self.graph.config(self.node(n)?);
+        let flat = serde_json::json!({
+            "bottom_face": c.bottom_face,
+            "x": c.x(),
+            "y": c.y(),
+            "theta": c.theta(),
+        });
+        to_py(py, &flat)
     }
     /// The jaw separation δ₀ of node `n`.
     fn delta0(&self, n: usize) -> PyResult<Real> {
@@ -535,7 +541,14 @@ fn build_graph(
             }
             let grasps: Vec<_> = entries.into_iter().map(|e| e.grasp).collect();
             let t = Instant::now();
-            let g = CaptureGraph::build(s, &params, &grasps, EdgeMethod::Dominance);
+            let g = CaptureGraph::build(
+                s,
+                &params,
+                &grasps,
+                EdgeMethod::Dominance,
+                ics_gripper::IcsModel::Thesis,
+                0.0,
+            );
             Ok(Some((g, grasp_seconds, t.elapsed().as_secs_f64())))
         },
     )?
