@@ -19,6 +19,9 @@ function deg(rad) {
 
 /** One line of the list for item k of a fixture or grasp set. */
 export function listLabel(model, item) {
+  if (model.kind === 'robots micad') {
+    return `#${item.index} edges ${item.edges.join(',')}: ρ ${fmt(item.rho, 4)} (${item.case})${item.index === 0 ? ', chosen' : ''}`;
+  }
   if (model.kind === 'fixture') {
     return `#${item.index} type ${item.type}, faces ${item.faces.join(',')}, margin ${fmt(item.margin, 3)}`;
   }
@@ -29,6 +32,18 @@ export function listLabel(model, item) {
 /** The numbers panel of a picked fixture or grasp: [label, value] rows. */
 export function itemNumbers(model, item) {
   const rows = [];
+  if (model.kind === 'robots micad') {
+    rows.push(['triple', `#${item.index}${item.index === 0 ? ' (the one the result reports)' : ''}`]);
+    rows.push(['edges', item.edges.join(', ')]);
+    rows.push(['disc radius ρ', fmt(item.rho, 6)]);
+    rows.push(['case', `${item.case}${item.lemma5Root ? ' (root of Lemma 5)' : ''}`]);
+    rows.push(['capture distances R₀₁, R₁₂, R₂₀', fmtList(item.captureDistances, 5)]);
+    rows.push(['normals meet at', fmtList(item.concurrency, 5)]);
+    item.immobilizing.forEach((p, i) => rows.push([`robot ${i} (immobilizing)`, fmtList(p, 5)]));
+    rows.push(['robot radius', fmt(model.radius, 6)]);
+    rows.push(['triples', `${model.triples} (${model.withoutDiscs} without discs)`]);
+    return rows;
+  }
   if (model.kind === 'fixture') {
     rows.push(['fixture', `#${item.index} (type ${item.type})`]);
     rows.push(['faces touched', item.faces.join(', ')]);
@@ -72,6 +87,7 @@ export function planNumbers(model, k, state) {
     rows.push(['bottom face', String(s.config.bottomFace)]);
     return rows;
   }
+  if (model.groups) return followNumbers(model, k, state);
   const n = model.steps.length;
   rows.push(['step', `${k} of ${n}`]);
   if (k > 0) {
@@ -93,8 +109,57 @@ export function planNumbers(model, k, state) {
   return rows;
 }
 
+/** Numbers of a path-following plan (ch. 6) after k of its groups. */
+function followNumbers(model, k, state) {
+  const rows = [];
+  const n = model.groups.length;
+  rows.push(['group', `${k} of ${n} (three robots move together)`]);
+  const g = model.groups[Math.min(k, n - 1)];
+  const size = model.steps.find((s) => s.group === Math.min(k, n - 1))?.stepSize;
+  if (k < n) {
+    rows.push(['path parameter s', fmt(g.s, 6)]);
+    rows.push(['next advance δ', size === 0 ? '0 (closing onto the goal)' : fmt(size, 5)]);
+  }
+  const im = state.immobilizedNow ?? state.immobilized;
+  rows.push(['polygon', im ? 'immobilized (pose guaranteed)' : 'caged but loose (somewhere in the envelope)']);
+  rows.push(['guaranteed pose x, y, θ', im ? fmtList([state.pose.t[0], state.pose.t[1], state.pose.theta], 5) : '— (none while caged)']);
+  if (k < n && !im) rows.push(['path pose p(s) x, y, θ', fmtList([g.hold.t[0], g.hold.t[1], g.hold.theta], 5)]);
+  if (k < n && g.envelope) rows.push(['envelope', g.envelope.method === 'corners' ? "Lemma 8's eight corners (the discs' one meets an obstacle)" : 'robots anywhere in the capture discs']);
+  state.robots.forEach((r, i) => rows.push([`robot ${i}`, fmtList(r, 5)]));
+  rows.push(['capture discs', `edges ${model.micad.edges.join(', ')}, radius ρ ${fmt(model.micad.rho, 5)}`]);
+  rows.push(['path', `${model.path.length} poses${model.grownBy > 0 ? `, planned for the polygon grown by ${fmt(model.grownBy, 4)}` : ''}`]);
+  if (model.obstaclesAvoided > 0) rows.push(['obstacles', `${model.obstaclesAvoided}${model.obstacles.length === 0 ? ' (not drawn: pass --obstacles FILE)' : ''}`]);
+  if (model.halvings !== null) rows.push(['steps halved by CLEAR', String(model.halvings)]);
+  return rows;
+}
+
+/** Numbers of a jamming result at configuration k. */
+export function jammingNumbers(model, k) {
+  const c = model.contacts[k];
+  const r = model.range;
+  const rows = [];
+  rows.push(['orientation θ', `${fmt(deg(c.theta), 4)}° (${k + 1} of ${model.contacts.length})`]);
+  rows.push(['equilibrium with friction', c.jams ? 'possible: the push can jam' : 'none: no jamming here']);
+  rows.push(['jamming range θ′, θ″', `${fmt(deg(r.cw), 5)}° … ${fmt(deg(r.ccw), 5)}° (${r.method})`]);
+  rows.push(['caged range (ch. 5)', r.ics ? `${fmt(deg(r.ics[0]), 5)}° … ${fmt(deg(r.ics[1]), 5)}°` : '—']);
+  rows.push(['friction angle α_f', `${fmt(deg(model.friction.angle), 4)}°`]);
+  rows.push(['robot radius', fmt(model.friction.radius, 5)]);
+  rows.push(['support friction F/W', model.friction.forceRatio === null ? 'none' : fmt(model.friction.forceRatio, 4)]);
+  rows.push(['edges (robot 0 pushes the first)', model.edges.join(', ')]);
+  rows.push(['push direction', `${fmt(deg(model.direction), 5)}°`]);
+  rows.push(['robot 0 opening δ', fmt(c.delta, 5)]);
+  if (model.sweep.rows.length > 0) rows.push(['sweep', `${model.sweep.rows.length} rows over ${model.sweep.parameter}`]);
+  return rows;
+}
+
 /** The sort keys offered for a fixture or grasp set: [key, label]. */
 export function sortKeys(model) {
+  if (model.kind === 'robots micad') {
+    return [
+      ['index', 'in result order (largest discs first)'],
+      ['rho', 'largest ρ first'],
+    ];
+  }
   const keys = [
     ['index', 'in result order'],
     ['margin', 'largest margin first'],
@@ -118,7 +183,7 @@ function range(it) {
 /** Item indices in the order of a sort key (ties keep result order). */
 export function sortOrder(model, key) {
   const idx = model.items.map((_, k) => k);
-  const val = { margin: (it) => it.margin, opening, range }[key];
+  const val = { margin: (it) => it.margin, opening, range, rho: (it) => it.rho }[key];
   if (!val) return idx;
   const v = model.items.map(val);
   return idx.sort((a, b) => v[b] - v[a] || a - b);

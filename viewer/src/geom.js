@@ -108,48 +108,78 @@ export function stepPoint(step, u) {
 }
 
 /**
- * Precomputed states of a robot plan after k steps (k = 0..n): robot
- * centres, the last guaranteed pose, whether the polygon is immobilized
- * (the step ended with a pose) or only caged, and which robot is parked
- * in its capture triangle while caged.
+ * The steps of each group of simultaneous motions: `[[k, ...], ...]` in
+ * group order (ch. 5 plans: one step per group; ch. 6: three).
+ */
+export function planGroups(plan) {
+  const groups = [];
+  plan.steps.forEach((s, k) => {
+    if (groups.length === 0 || plan.steps[groups[groups.length - 1][0]].group !== s.group) groups.push([]);
+    groups[groups.length - 1].push(k);
+  });
+  return groups;
+}
+
+/**
+ * Precomputed states of a robot plan after k groups of motions (k = 0..n):
+ * robot centres, the last guaranteed pose, whether the polygon is
+ * immobilized (the group ended with a pose) or only caged, and which robot
+ * is parked in its capture triangle while caged (ch. 5).
  */
 export function robotTimeline(plan) {
-  const n = plan.steps.length;
+  const groups = planGroups(plan);
+  const n = groups.length;
   const states = [];
   let robots = plan.robotsStart.map((p) => p.slice());
   let pose = plan.start;
-  let poseIndex = -1;
-  let immobilized = false;
-  let parked = n > 0 ? plan.steps[0].robot : null;
+  let poseIndex = plan.startImmobilized ? 0 : -1;
+  let immobilized = Boolean(plan.startImmobilized);
+  let parked = n > 0 && !immobilized ? plan.steps[groups[0][0]].robot : null;
   states.push({ robots, pose, poseIndex, immobilized, parked });
   for (let k = 0; k < n; k++) {
-    const s = plan.steps[k];
-    if (immobilized && s.motion === 'line') parked = s.robot;
     robots = robots.map((p) => p.slice());
-    robots[s.robot] = s.to.slice();
-    if (s.poseAfter) {
-      pose = s.poseAfter;
+    let after = null;
+    for (const j of groups[k]) {
+      const s = plan.steps[j];
+      if (immobilized && s.motion === 'line') parked = s.robot;
+      robots[s.robot] = s.to.slice();
+      if (s.poseAfter) after = s.poseAfter;
+    }
+    if (after) {
+      pose = after;
       poseIndex = k;
       immobilized = true;
     } else {
       immobilized = false;
     }
-    states.push({ robots, pose, poseIndex, immobilized, parked: immobilized ? null : parked });
+    states.push({ robots, pose, poseIndex, immobilized, parked: immobilized || plan.captureTriangles.length === 0 ? null : parked });
   }
+  states.groups = groups;
   return states;
 }
 
-/** Robot centres at time t ∈ [0, n] (step k runs from t = k to k + 1). */
+/** Robot centres at time t ∈ [0, n] (group k runs from t = k to k + 1). */
 export function robotsAt(plan, timeline, t) {
-  const n = plan.steps.length;
+  const groups = timeline.groups;
+  const n = groups.length;
   const tt = clamp(t, 0, n);
   const k = Math.min(Math.floor(tt), n);
   const robots = timeline[k].robots.map((p) => p.slice());
   if (k < n) {
     const u = tt - k;
-    if (u > 0) robots[plan.steps[k].robot] = stepPoint(plan.steps[k], u);
+    if (u > 0) for (const j of groups[k]) robots[plan.steps[j].robot] = stepPoint(plan.steps[j], u);
   }
   return robots;
+}
+
+/** The pose interpolated from a to b at fraction u (θ linearly). */
+export function lerpPose2(a, b, u) {
+  return { theta: lerp(a.theta, b.theta, u), t: [lerp(a.t[0], b.t[0], u), lerp(a.t[1], b.t[1], u)] };
+}
+
+/** The capture discs (world centres) of a MICaD triple placed at a pose. */
+export function discsAt(micad, pose) {
+  return micad.centers.map((c) => applyPose2(pose, c));
 }
 
 /** The capture triangle of robot m (polygon frame) placed at a pose, or null. */

@@ -2,15 +2,24 @@
 // `ics view` and `ics demo` write), lets the user pick a result, a fixture
 // or grasp, scrub ICS slices and play plans.
 
-import { readEntry } from './readers.js';
+import { KINDS_2D, readEntry } from './readers.js';
 import { applyPose3, centroid, icsPose, manipulationState, partTop, plateLift, robotTimeline, robotsAt } from './geom.js';
-import { itemNumbers, listLabel, planNumbers, sortKeys, sortOrder } from './format.js';
+import { itemNumbers, jammingNumbers, listLabel, planNumbers, sortKeys, sortOrder } from './format.js';
 import { View3D } from './scene3d.js';
 import { fixtureGroup, graspGroup, icsGroup, manipulationGroup } from './builders.js';
 import { drawPlan, planExtent } from './plan2d.js';
 import { drawIcs } from './ics2d.js';
+import { drawMicad } from './micad2d.js';
+import { drawJamming, drawSweep, jammingExtent } from './jamming2d.js';
 
 const $ = (id) => document.getElementById(id);
+
+/** Results shown as a pickable list (fixtures, grasps, MICaD triples). */
+const isSet = (m) => m.kind === 'fixture' || m.kind === 'grasp' || m.kind === 'robots micad';
+/** Robot plans drawn in 2D with a step slider. */
+const isRobotPlan = (m) => ['robots plan', 'robots grasp', 'robots follow', 'robots navigate'].includes(m.kind);
+/** What one slider position is called. */
+const STEP_WORD = { jamming: 'orientation', 'robots follow': 'group', 'robots navigate': 'group' };
 
 /** How many rows the list shows at once (more with "show more"). */
 const LIST_PAGE = 500;
@@ -107,6 +116,10 @@ function selectItem(k) {
   for (const b of $('items').querySelectorAll('button')) b.classList.toggle('active', Number(b.dataset.index) === k);
   const it = m.items[k];
   setRows($('numbers'), itemNumbers(m, it));
+  if (m.kind === 'robots micad') {
+    drawMicad($('view2d'), m, it);
+    return;
+  }
   $('picked').textContent = 'click an object in the 3D view';
   const hasIcs = m.kind === 'grasp' && it.ics && it.ics.slices.length > 0;
   show('ics-box', hasIcs);
@@ -148,7 +161,9 @@ function draw3dItem(fit) {
 
 function planLength() {
   const m = app.model;
-  return m.kind === 'manipulate' ? m.steps.length - 1 : m.steps.length;
+  if (m.kind === 'manipulate') return m.steps.length - 1;
+  if (m.kind === 'jamming') return m.contacts.length - 1;
+  return app.timeline.length - 1;
 }
 
 function drawPlanAt(t) {
@@ -157,7 +172,14 @@ function drawPlanAt(t) {
   const n = planLength();
   const k = Math.max(0, Math.min(Math.floor(t + 1e-9), n));
   $('slider').value = String(k);
-  $('step-label').textContent = `step ${k} / ${n}`;
+  $('step-label').textContent = `${STEP_WORD[m.kind] ?? 'step'} ${k} / ${n}`;
+  if (m.kind === 'jamming') {
+    const canvas = $('view2d');
+    drawJamming(canvas, m, app.extent, k);
+    canvas.dataset.theta = m.contacts[k].theta.toFixed(9);
+    setRows($('numbers'), jammingNumbers(m, k));
+    return;
+  }
   if (m.kind === 'manipulate') {
     const st = manipulationState(m, t, app.lift);
     view3d().show(manipulationGroup(m, st, st.cells, app.lift), false);
@@ -167,6 +189,8 @@ function drawPlanAt(t) {
   }
   const robots = robotsAt(m, app.timeline, t);
   const state = { ...app.timeline[k], robots };
+  // Ch. 6 plans: the polygon is immobilized only between groups.
+  if (m.groups) state.immobilizedNow = state.immobilized && t - k < 1e-9;
   const canvas = $('view2d');
   drawPlan(canvas, m, app.extent, app.timeline, robots, state, t);
   canvas.dataset.robots = JSON.stringify(robots.map((p) => p.map((x) => Number(x.toFixed(6)))));
@@ -200,16 +224,18 @@ function selectModel(i) {
   const m = app.models[i];
   app.model = m;
   $('source').textContent = `${m.source} — ${m.kind}: ${m.part.name}`;
-  const isSet = m.kind === 'fixture' || m.kind === 'grasp';
-  const is2d = m.kind === 'robots plan' || m.kind === 'robots grasp';
-  show('list-box', isSet);
-  show('controls', !isSet);
+  const set = isSet(m);
+  const is2d = KINDS_2D.includes(m.kind);
+  const what = { fixture: 'fixtures', grasp: 'grasps', 'robots micad': 'triples with capture discs' }[m.kind];
+  show('list-box', set);
+  show('controls', !set);
   show('view3d', !is2d);
   show('view2d', is2d);
   show('ics-box', false);
+  show('sweep2d', m.kind === 'jamming' && m.sweep.rows.length > 0);
   $('picked-box').hidden = is2d;
-  if (isSet) {
-    $('list-title').textContent = `${m.items.length} ${m.kind === 'fixture' ? 'fixtures' : 'grasps'}`;
+  if (set) {
+    $('list-title').textContent = `${m.items.length} ${what}`;
     const sort = $('sort');
     sort.replaceChildren(
       ...sortKeys(m).map(([key, label]) => {
@@ -222,18 +248,25 @@ function selectModel(i) {
     app.item = 0;
     resort('index');
     if (m.items.length > 0) selectItem(0);
-    else setRows($('numbers'), [['', `no ${m.kind === 'fixture' ? 'fixtures' : 'grasps'} in this result`]]);
+    else setRows($('numbers'), [['', `no ${what} in this result`]]);
     return;
   }
-  $('slider').max = String(planLength());
-  if (is2d) {
+  let t0 = 0;
+  if (m.kind === 'jamming') {
+    app.extent = jammingExtent(m);
+    // Start at the immobilized orientation.
+    t0 = Math.max(0, m.contacts.findIndex((c) => c.theta === 0));
+    if (m.sweep.rows.length > 0) drawSweep($('sweep2d'), m);
+  } else if (is2d) {
     app.timeline = robotTimeline(m);
     app.extent = planExtent(m, app.timeline);
   } else {
     app.lift = plateLift(m.steps.map((s) => [partTop(m.part, s.config.pose), s.closeTo]), m.device.pitch);
     view3d();
   }
-  drawPlanAt(0);
+  $('slider').max = String(planLength());
+  app.t = t0;
+  drawPlanAt(t0);
   if (!is2d) {
     view3d().fit();
     view3d().render();
@@ -289,7 +322,11 @@ function init() {
     draw3dItem(false);
   });
   window.addEventListener('resize', () => {
-    if (app.model && (app.model.kind === 'robots plan' || app.model.kind === 'robots grasp')) drawPlanAt(app.t);
+    const m = app.model;
+    if (!m) return;
+    if (isRobotPlan(m) || m.kind === 'jamming') drawPlanAt(app.t);
+    if (m.kind === 'robots micad') drawMicad($('view2d'), m, m.items[app.item]);
+    if (m.kind === 'jamming' && m.sweep.rows.length > 0) drawSweep($('sweep2d'), m);
   });
   // Which result to show first: ?result=K, or the page's data-result.
   const params = new URLSearchParams(location.search);

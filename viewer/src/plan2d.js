@@ -1,10 +1,12 @@
 // The 2D view of robot plans: obstacles, the polygon at its last guaranteed
 // pose (solid when immobilized, dashed while only caged), the goal, the
-// robots (discs) and the capture triangle of the parked robot.
+// robots (discs), and the capture triangle of the parked robot (ch. 5) or
+// the capture discs and the envelope swept by the group of motions under
+// way (ch. 6).
 
-import { applyPose2, bounds, captureTriangleAt, stepPoint } from './geom.js';
+import { applyPose2, bounds, captureTriangleAt, discsAt, lerpPose2, stepPoint } from './geom.js';
 
-const ROBOT_COLORS = ['#d55e00', '#0072b2', '#009e73'];
+export const ROBOT_COLORS = ['#d55e00', '#0072b2', '#009e73'];
 
 /** World → canvas transform fitting the given points. */
 export function fitTransform(pts, w, h, pad) {
@@ -28,10 +30,30 @@ export function planExtent(plan, timeline) {
   if (plan.goal) for (const v of plan.part.vertices) pts.push(applyPose2(plan.goal, v));
   for (const o of plan.obstacles) pts.push(...o);
   for (const c of plan.captureTriangles) for (const st of timeline) pts.push(...c.triangle.map((p) => applyPose2(st.pose, p)));
+  for (const p of plan.path) pts.push(p.t);
+  for (const g of plan.groups ?? []) {
+    for (const v of plan.part.vertices) pts.push(applyPose2(g.hold, v));
+    for (const o of g.envelope?.outlines ?? []) pts.push(...o);
+  }
   return pts;
 }
 
-function path(ctx, tf, pts) {
+/** Size the canvas to its box and clear it: the 2D context, width, height. */
+export function clearCanvas(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = canvas.clientWidth;
+  const h = canvas.clientHeight;
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(h * dpr);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, w, h);
+  return { ctx, w, h };
+}
+
+/** A closed polygon path (world points through the transform). */
+export function path(ctx, tf, pts) {
   ctx.beginPath();
   pts.forEach((p, i) => {
     const q = tf.map(p);
@@ -60,28 +82,66 @@ function trails(ctx, tf, plan, t) {
   }
 }
 
-/** Draw the plan at time t with robots at `robots` and the state of its step. */
-export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
-  const dpr = window.devicePixelRatio || 1;
-  const w = canvas.clientWidth;
-  const h = canvas.clientHeight;
-  canvas.width = Math.round(w * dpr);
-  canvas.height = Math.round(h * dpr);
-  const ctx = canvas.getContext('2d');
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.fillStyle = '#ffffff';
-  ctx.fillRect(0, 0, w, h);
-  const tf = fitTransform(extent, w, h, 24);
-  // Trace of the guaranteed poses.
-  ctx.strokeStyle = '#9aa5b1';
-  ctx.lineWidth = 1;
+/** A circle of radius r (world) about c. */
+export function circle(ctx, tf, c, r) {
+  const q = tf.map(c);
   ctx.beginPath();
-  timeline.forEach((st, i) => {
-    const q = tf.map(st.pose.t);
+  ctx.arc(q[0], q[1], Math.max(r * tf.s, 0.5), 0, 2 * Math.PI);
+}
+
+function polyline(ctx, tf, pts) {
+  ctx.beginPath();
+  pts.forEach((p, i) => {
+    const q = tf.map(p);
     if (i === 0) ctx.moveTo(q[0], q[1]);
     else ctx.lineTo(q[0], q[1]);
   });
-  ctx.stroke();
+}
+
+/**
+ * What a ch. 6 plan shows at time t in group k: the path pose whose capture
+ * discs hold the robots (interpolated toward the next one), the discs of
+ * both, and the envelope swept during the group. Null for ch. 5 plans and
+ * once the plan is done.
+ */
+export function groupOverlay(plan, t) {
+  if (!plan.groups) return null;
+  const n = plan.groups.length;
+  const k = Math.min(Math.floor(t + 1e-9), n);
+  if (k >= n) return null;
+  const g = plan.groups[k];
+  const u = Math.min(1, Math.max(0, t - k));
+  return {
+    group: k,
+    hold: g.hold,
+    next: g.next,
+    pose: lerpPose2(g.hold, g.next, u),
+    discs: discsAt(plan.micad, g.hold),
+    nextDiscs: discsAt(plan.micad, g.next),
+    envelope: g.envelope,
+  };
+}
+
+/** Draw the plan at time t with robots at `robots` and the state of its step. */
+export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
+  const { ctx, w, h } = clearCanvas(canvas);
+  const tf = fitTransform(extent, w, h, 24);
+  const overlay = groupOverlay(plan, t);
+  if (plan.path.length > 1) {
+    // The object path (global planner or --path).
+    ctx.strokeStyle = '#000000';
+    ctx.setLineDash([4, 3]);
+    ctx.lineWidth = 1;
+    polyline(ctx, tf, plan.path.map((p) => p.t));
+    ctx.stroke();
+    ctx.setLineDash([]);
+  } else {
+    // Trace of the guaranteed poses.
+    ctx.strokeStyle = '#9aa5b1';
+    ctx.lineWidth = 1;
+    polyline(ctx, tf, timeline.map((st) => st.pose.t));
+    ctx.stroke();
+  }
   for (const o of plan.obstacles) {
     path(ctx, tf, o);
     ctx.fillStyle = '#8d8d8d';
@@ -95,6 +155,36 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
+  if (overlay && !state.immobilizedNow) {
+    // The envelope swept during this group: every pose the polygon can take.
+    for (const o of overlay.envelope?.outlines ?? []) {
+      path(ctx, tf, o);
+      ctx.fillStyle = 'rgba(122, 155, 181, 0.10)';
+      ctx.fill();
+      ctx.strokeStyle = 'rgba(122, 155, 181, 0.7)';
+      ctx.lineWidth = 0.6;
+      ctx.stroke();
+    }
+  }
+  if (overlay) {
+    // Capture discs of the holding pose (solid) and of the next (dashed).
+    overlay.discs.forEach((c, i) => {
+      circle(ctx, tf, c, plan.micad.rho);
+      ctx.fillStyle = ROBOT_COLORS[i] + '33';
+      ctx.fill();
+      ctx.strokeStyle = ROBOT_COLORS[i];
+      ctx.lineWidth = 1.2;
+      ctx.stroke();
+    });
+    ctx.setLineDash([3, 3]);
+    overlay.nextDiscs.forEach((c, i) => {
+      circle(ctx, tf, c, plan.micad.rho);
+      ctx.strokeStyle = ROBOT_COLORS[i];
+      ctx.lineWidth = 0.8;
+      ctx.stroke();
+    });
+    ctx.setLineDash([]);
+  }
   if (state.parked !== null && state.parked !== undefined) {
     const tri = captureTriangleAt(plan, state.parked, state.pose);
     if (tri) {
@@ -106,8 +196,9 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
       ctx.stroke();
     }
   }
-  path(ctx, tf, plan.part.vertices.map((v) => applyPose2(state.pose, v)));
-  if (state.immobilized) {
+  const shown = overlay && !state.immobilizedNow ? overlay.pose : state.pose;
+  path(ctx, tf, plan.part.vertices.map((v) => applyPose2(shown, v)));
+  if (state.immobilizedNow ?? state.immobilized) {
     ctx.fillStyle = 'rgba(74, 127, 181, 0.85)';
     ctx.fill();
     ctx.strokeStyle = '#1c3550';
@@ -142,8 +233,16 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
   ctx.font = '12px sans-serif';
   ctx.textAlign = 'left';
   ctx.textBaseline = 'top';
-  let caption = 'caged: the polygon is somewhere in its ICS (dashed: last guaranteed pose)';
-  if (state.immobilized) caption = 'immobilized: pose guaranteed';
-  else if (state.poseIndex === -1 && plan.startNote) caption = plan.startNote;
-  ctx.fillText(caption, 8, 8);
+  ctx.fillText(planCaption(plan, state, overlay), 8, 8);
+}
+
+/** The line above a plan: what is guaranteed about the polygon now. */
+export function planCaption(plan, state, overlay) {
+  if (state.immobilizedNow ?? state.immobilized) return 'immobilized: pose guaranteed';
+  if (overlay) {
+    const how = overlay.envelope?.method === 'corners' ? "Lemma 8's eight corner envelopes" : 'robots anywhere in the discs';
+    return `caged but loose: somewhere in the envelope (blue outlines: ${how}); dashed: the path pose; circles: the capture discs`;
+  }
+  if (state.poseIndex === -1 && plan.startNote) return plan.startNote;
+  return 'caged: the polygon is somewhere in its ICS (dashed: last guaranteed pose)';
 }

@@ -1,18 +1,34 @@
 // Readers: the only module that knows the JSON shapes of `ics ... --json`
 // (docs/json.md and the conventions: 3D pose {rotation 3x3 row-major,
-// translation}, 2D pose {theta, translation}, positive immobility margin).
+// translation}, 2D pose {theta, translation}, positive immobility margin,
+// `part` and the device object `robots` / `gripper` / `friction`).
 // Every other module works on the plain models returned here, so a change
-// of the output format is adapted in this file alone.
+// of the output format is adapted in this file alone (and in the typed
+// report structs `ics view` reads them with, so it cannot go unnoticed).
 //
 // An entry, as written by `ics view` into data/*.js, is
 //   {kind, source, result, extra}
 // where `kind` was detected by `ics view` (one of KINDS), `result` is the
 // command's JSON unchanged and `extra` holds what `ics view` computed for
 // the viewer (ICS slices of grasps, capture triangles and obstacles of
-// robot plans).
+// robot plans, the groups and swept envelopes of navigations, the MICaD
+// triples, the contact configurations of a jamming result).
 
 /** The kinds `ics view` writes. */
-export const KINDS = ['fixture', 'grasp', 'manipulate', 'robots grasp', 'robots plan'];
+export const KINDS = [
+  'fixture',
+  'grasp',
+  'manipulate',
+  'robots grasp',
+  'robots plan',
+  'robots micad',
+  'robots follow',
+  'robots navigate',
+  'jamming',
+];
+
+/** The kinds drawn in 2D. */
+export const KINDS_2D = ['robots grasp', 'robots plan', 'robots micad', 'robots follow', 'robots navigate', 'jamming'];
 
 /** A reader error: the entry does not have the documented shape. */
 export class ReadError extends Error {}
@@ -43,9 +59,10 @@ function points(a, n, what) {
   return a.map((p, i) => vec(p, n, `${what}[${i}]`));
 }
 
-/** Whether the result is in the typed output model (has schema_version). */
-export function isTyped(result) {
-  return typeof result.schema_version === 'number';
+/** Exactly n points of dimension d. */
+function nPoints(a, n, d, what) {
+  if (!Array.isArray(a) || a.length !== n) throw new ReadError(`${what}: expected ${n} points`);
+  return points(a, d, what);
 }
 
 /** A 3D pose {rotation: 3x3 row-major, translation: [x,y,z]} → {R, t}. */
@@ -66,10 +83,9 @@ export function readPose2(p, what = 'pose') {
   };
 }
 
-/** The part: `part` (conventions) or `polygon` (robots, before issue 10). */
+/** The part: {name, kind, vertices, faces, normals}. */
 export function readPart(result) {
-  const part = result.part ?? result.polygon;
-  if (!part) throw new ReadError('missing "part"');
+  const part = need(result, 'part', 'result');
   const vertices = need(part, 'vertices', 'part');
   const dim = Array.isArray(vertices[0]) ? vertices[0].length : 0;
   if (dim !== 2 && dim !== 3) throw new ReadError('part.vertices: expected [x,y] or [x,y,z] points');
@@ -94,18 +110,12 @@ function weights(w, what) {
   return w.map((x, i) => num(x, `${what}[${i}]`));
 }
 
-/**
- * The immobility margin with the conventions' sign (positive when
- * immobile). Grasp results before the typed output (no schema_version)
- * printed nᵀKn, which is negative.
- */
-export function readMargin(result, kind, m) {
-  const x = num(m, 'immobility_margin');
-  if (kind === 'grasp' && !isTyped(result)) return -x;
-  return x;
+/** The immobility margin (positive when immobile, the conventions' sign). */
+export function readMargin(m) {
+  return num(m, 'immobility_margin');
 }
 
-function readFixtureItem(result, f, k) {
+function readFixtureItem(f, k) {
   const what = `fixtures[${k}]`;
   const locs = need(f, 'locators', what);
   const centers = points(need(f, 'locator_centers', what), 3, `${what}.locator_centers`);
@@ -124,7 +134,7 @@ function readFixtureItem(result, f, k) {
     pose: readPose3(need(f, 'pose', what), `${what}.pose`),
     contacts: points(need(f, 'contacts', what), 3, `${what}.contacts`),
     weights: weights(need(f, 'equilibrium_weights', what), `${what}.equilibrium_weights`),
-    margin: readMargin(result, 'fixture', need(f, 'immobility_margin', what)),
+    margin: readMargin(need(f, 'immobility_margin', what)),
     stable: f.stable ?? null,
   };
 }
@@ -149,7 +159,7 @@ export function readFixtures(result) {
     kind: 'fixture',
     part: readPart(result),
     device: readDevice(need(result, 'fixture', 'result'), 'fixture'),
-    items: list.map((f, k) => readFixtureItem(result, f, k)),
+    items: list.map((f, k) => readFixtureItem(f, k)),
   };
 }
 
@@ -171,7 +181,8 @@ function readIcs(x, k) {
 
 /** `ics grasp --json [--with-ics]`, with the ICS slices `ics view` adds. */
 export function readGrasps(result, extra = {}) {
-  const list = need(result, 'grasps', 'result');
+  const list = result.grasps;
+  if (!Array.isArray(list)) throw new ReadError('no "grasps" list (a --count-only result has nothing to show)');
   const ics = extra.ics ?? [];
   return {
     kind: 'grasp',
@@ -190,7 +201,7 @@ export function readGrasps(result, extra = {}) {
         pose: readPose3(need(g, 'pose', what), `${what}.pose`),
         contacts: points(need(g, 'contacts', what), 3, `${what}.contacts`),
         weights: weights(need(g, 'equilibrium_weights', what), `${what}.equilibrium_weights`),
-        margin: readMargin(result, 'grasp', need(g, 'immobility_margin', what)),
+        margin: readMargin(need(g, 'immobility_margin', what)),
         deltaStar: typeof g.delta_star === 'number' ? g.delta_star : null,
         thetaRange: Array.isArray(range) ? vec(range, 2, `${what}.theta_range`) : null,
         ics: readIcs(ics[k], k),
@@ -237,18 +248,12 @@ export function readManipulation(result) {
   };
 }
 
-/** The robot radius: `robot_radius`, or inside the `robots` device object. */
+/** The robot radius, in the device object `robots`. */
 function robotRadius(result) {
-  if (typeof result.robot_radius === 'number') return result.robot_radius;
-  const dev = result.robots;
-  if (dev && !Array.isArray(dev)) {
-    return num(dev.robot_radius ?? dev.radius, 'robots.radius');
-  }
-  throw new ReadError('missing "robot_radius"');
+  return num(need(need(result, 'robots', 'result'), 'robot_radius', 'robots'), 'robots.robot_radius');
 }
 
-function readStep(s, k) {
-  const what = `steps[${k}]`;
+function readStep(s, k, what = `steps[${k}]`) {
   const motion = need(s, 'motion', what);
   if (motion !== 'line' && motion !== 'arc') {
     throw new ReadError(`${what}.motion: "${motion}" is neither "line" nor "arc"`);
@@ -259,13 +264,29 @@ function readStep(s, k) {
     from: vec(need(s, 'from', what), 2, `${what}.from`),
     to: vec(need(s, 'to', what), 2, `${what}.to`),
     poseAfter: s.pose_after ? readPose2(s.pose_after, `${what}.pose_after`) : null,
+    group: need(s, 'group', what),
+    stepSize: s.step_size ?? null,
   };
   if (![0, 1, 2].includes(step.robot)) throw new ReadError(`${what}.robot: ${step.robot}`);
+  if (!Number.isInteger(step.group) || step.group < 0) throw new ReadError(`${what}.group: ${step.group}`);
   if (motion === 'arc') {
     step.center = vec(need(s, 'center', what), 2, `${what}.center`);
     step.angle = num(need(s, 'angle', what), `${what}.angle`);
   }
   return step;
+}
+
+function readSteps(list) {
+  const steps = list.map((s, k) => readStep(s, k));
+  steps.forEach((s, k) => {
+    if (k > 0 && s.group < steps[k - 1].group) throw new ReadError(`steps[${k}].group: groups must not decrease`);
+  });
+  return steps;
+}
+
+function readPoses(list, what) {
+  if (!Array.isArray(list)) throw new ReadError(`${what}: expected an array of poses`);
+  return list.map((p, k) => readPose2(p, `${what}[${k}]`));
 }
 
 function readObstacles(list) {
@@ -275,7 +296,7 @@ function readObstacles(list) {
 
 /** `ics robots plan --json`, with the capture triangles `ics view` adds. */
 export function readRobotPlan(result, extra = {}) {
-  const steps = need(result, 'steps', 'result').map(readStep);
+  const steps = readSteps(need(result, 'steps', 'result'));
   const start = readPose2(need(result, 'start', 'result'), 'start');
   const tris = (extra.capture_triangles ?? []).map((c, k) => ({
     robot: need(c, 'robot', `capture_triangles[${k}]`),
@@ -286,11 +307,14 @@ export function readRobotPlan(result, extra = {}) {
     part: readPart(result),
     radius: robotRadius(result),
     start,
-    goal: result.final_pose ? readPose2(result.final_pose, 'final_pose') : null,
-    robotsStart: points(need(result, 'robots_start', 'result'), 2, 'robots_start'),
+    startImmobilized: false,
+    goal: readPose2(need(result, 'final_pose', 'result'), 'final_pose'),
+    robotsStart: nPoints(need(result, 'robots_start', 'result'), 3, 2, 'robots_start'),
+    robotsFinal: nPoints(need(result, 'robots_final', 'result'), 3, 2, 'robots_final'),
+    path: readPoses(result.path ?? [], 'path'),
     steps,
     captureTriangles: tris,
-    obstacles: readObstacles(result.obstacles ?? extra.obstacles),
+    obstacles: readObstacles(extra.obstacles),
     roles: Array.isArray(result.roles) ? result.roles : [],
   };
 }
@@ -304,7 +328,7 @@ export function readRobotGrasp(result) {
   const pose = readPose2(need(result, 'pose', 'result'), 'pose');
   const exec = need(result, 'execution', 'result');
   const place = points(need(exec, 'place', 'execution'), 2, 'execution.place');
-  const push = readStep(need(exec, 'push', 'execution'), 0);
+  const push = readStep(need(exec, 'push', 'execution'), 0, 'execution.push');
   const tri = points(need(result, 'capture_triangle', 'result'), 2, 'capture_triangle');
   // In polygon coordinates, so that the plan model is the same as above.
   const inv = (p) => {
@@ -319,8 +343,11 @@ export function readRobotGrasp(result) {
     part: readPart(result),
     radius: robotRadius(result),
     start: pose,
+    startImmobilized: false,
     goal: push.poseAfter,
     robotsStart: place,
+    robotsFinal: points(need(result, 'immobilizing', 'result'), 2, 'immobilizing'),
+    path: [],
     steps: [push],
     captureTriangles: [{ robot: 0, triangle: tri.map(inv) }],
     obstacles: [],
@@ -329,12 +356,147 @@ export function readRobotGrasp(result) {
     // was analyzed (and where the robots' placement is given from).
     startNote: 'caged: the polygon is somewhere in its ICS (dashed: the pose the grasp was analyzed at)',
     grasp: {
-      weights: weights(result.equilibrium_weights ?? [], 'equilibrium_weights'),
+      weights: weights(need(result, 'equilibrium_weights', 'result'), 'equilibrium_weights'),
       deltaStar: num(need(result, 'delta_star', 'result'), 'delta_star'),
       captureDelta: result.capture_delta ?? null,
       thetaRange: result.theta_range ?? null,
       gamma: result.capture_gamma ?? null,
       edges: result.edges ?? [],
+    },
+  };
+}
+
+/** A MICaD triple: the `micad` object of a result or an entry of extra.micads. */
+function readMicadTriple(m, what) {
+  return {
+    edges: vec(need(m, 'edges', what), 3, `${what}.edges`),
+    rho: num(need(m, 'radius', what), `${what}.radius`),
+    case: need(m, 'case', what),
+    immobilizing: nPoints(need(m, 'immobilizing', what), 3, 2, `${what}.immobilizing`),
+    centers: nPoints(need(m, 'centers', what), 3, 2, `${what}.centers`),
+    concurrency: vec(need(m, 'concurrency_point', what), 2, `${what}.concurrency_point`),
+    captureDistances: vec(need(m, 'capture_distances', what), 3, `${what}.capture_distances`),
+    lemma5Root: Boolean(m.lemma5_root),
+    envelope: Array.isArray(m.envelope) ? m.envelope.map((o, k) => points(o, 2, `${what}.envelope[${k}]`)) : [],
+  };
+}
+
+/**
+ * `ics robots micad --json`: the triples with discs (extra.micads, the
+ * chosen one first) as a pickable list, with the count of triples without.
+ */
+export function readMicad(result, extra = {}) {
+  // Without extra.micads (a folder written by hand), the chosen triple of
+  // the result itself (flattened into it), without its envelope.
+  const list = Array.isArray(extra.micads) && extra.micads.length > 0 ? extra.micads : [result];
+  const items = list.map((m, k) => ({ index: k, ...readMicadTriple(m, `micads[${k}]`) }));
+  const triples = Array.isArray(result.triples) ? result.triples : null;
+  return {
+    kind: 'robots micad',
+    part: readPart(result),
+    radius: robotRadius(result),
+    items,
+    triples: triples ? triples.length : 1,
+    withoutDiscs: triples ? triples.filter((t) => t.radius === null).length : 0,
+  };
+}
+
+/**
+ * `ics robots follow|navigate --json`: groups of three simultaneous line
+ * motions along the object path; extra.follow gives, per group, the path
+ * pose whose capture discs hold the robots (`hold`), the next one and the
+ * envelope swept.
+ */
+export function readNavigation(result, extra = {}, kind = 'robots navigate') {
+  const steps = readSteps(need(result, 'steps', 'result'));
+  const path = readPoses(need(result, 'path', 'result'), 'path');
+  if (path.length === 0) throw new ReadError('path: no pose');
+  const groups = need(need(extra, 'follow', 'extra'), 'groups', 'extra.follow').map((g, k) => {
+    const what = `extra.follow.groups[${k}]`;
+    const env = g.envelope;
+    return {
+      s: num(need(g, 's', what), `${what}.s`),
+      hold: readPose2(need(g, 'hold', what), `${what}.hold`),
+      next: readPose2(need(g, 'next', what), `${what}.next`),
+      envelope: env
+        ? { method: need(env, 'method', `${what}.envelope`), outlines: need(env, 'outlines', `${what}.envelope`).map((o, j) => points(o, 2, `${what}.envelope.outlines[${j}]`)) }
+        : null,
+    };
+  });
+  const nGroups = steps.length > 0 ? steps[steps.length - 1].group + 1 : 0;
+  if (groups.length !== nGroups) throw new ReadError(`extra.follow: ${groups.length} groups for ${nGroups} in the steps`);
+  const counts = result.counts ?? {};
+  return {
+    kind,
+    part: readPart(result),
+    radius: robotRadius(result),
+    micad: readMicadTriple(need(result, 'micad', 'result'), 'micad'),
+    start: path[0],
+    startImmobilized: true,
+    goal: readPose2(need(result, 'final_pose', 'result'), 'final_pose'),
+    robotsStart: nPoints(need(result, 'robots_start', 'result'), 3, 2, 'robots_start'),
+    robotsFinal: nPoints(need(result, 'robots_final', 'result'), 3, 2, 'robots_final'),
+    path,
+    steps,
+    groups,
+    grownBy: typeof result.grown_by === 'number' ? result.grown_by : 0,
+    captureTriangles: [],
+    obstacles: readObstacles(extra.obstacles),
+    obstaclesAvoided: typeof counts.obstacles === 'number' ? counts.obstacles : 0,
+    halvings: typeof counts.halvings === 'number' ? counts.halvings : null,
+    roles: [],
+  };
+}
+
+function readContact(c, k) {
+  const what = `extra.jamming.contacts[${k}]`;
+  return {
+    theta: num(need(c, 'theta', what), `${what}.theta`),
+    jams: Boolean(need(c, 'jams', what)),
+    delta: num(need(c, 'delta', what), `${what}.delta`),
+    t: vec(need(c, 'translation', what), 2, `${what}.translation`),
+    robots: nPoints(need(c, 'robots', what), 3, 2, `${what}.robots`),
+    contacts: nPoints(need(c, 'contacts', what), 3, 2, `${what}.contacts`),
+    normals: nPoints(need(c, 'normals', what), 3, 2, `${what}.normals`),
+  };
+}
+
+/**
+ * `ics jamming --json [--sweep P]`: the push grasp (polygon immobilized at
+ * the identity), its jamming range, the three-contact configurations
+ * across its orientations (extra.jamming) and the sweep's rows.
+ */
+export function readJamming(result, extra = {}) {
+  const fr = need(result, 'friction', 'result');
+  const contacts = need(need(extra, 'jamming', 'extra'), 'contacts', 'extra.jamming').map(readContact);
+  if (contacts.length === 0) throw new ReadError('extra.jamming.contacts: empty');
+  const ics = result.ics_range;
+  const sweep = Array.isArray(result.sweep) ? result.sweep : [];
+  return {
+    kind: 'jamming',
+    part: readPart(result),
+    friction: {
+      angle: num(need(fr, 'friction_angle', 'friction'), 'friction.friction_angle'),
+      radius: num(need(fr, 'robot_radius', 'friction'), 'friction.robot_radius'),
+      forceRatio: typeof fr.force_ratio === 'number' ? fr.force_ratio : null,
+    },
+    edges: vec(need(result, 'edges', 'result'), 3, 'edges'),
+    robots: nPoints(need(result, 'robots', 'result'), 3, 2, 'robots'),
+    direction: num(need(result, 'direction', 'result'), 'direction'),
+    range: {
+      cw: num(need(result, 'theta_cw', 'result'), 'theta_cw'),
+      ccw: num(need(result, 'theta_ccw', 'result'), 'theta_ccw'),
+      method: need(result, 'method', 'result'),
+      ics: Array.isArray(ics) ? vec(ics, 2, 'ics_range') : null,
+    },
+    contacts,
+    sweep: {
+      parameter: result.sweep_parameter ?? null,
+      rows: sweep.map((r, k) => ({
+        parameter: num(need(r, 'parameter', `sweep[${k}]`), `sweep[${k}].parameter`),
+        cw: num(need(r, 'theta_cw', `sweep[${k}]`), `sweep[${k}].theta_cw`),
+        ccw: num(need(r, 'theta_ccw', `sweep[${k}]`), `sweep[${k}].theta_ccw`),
+      })),
     },
   };
 }
@@ -360,6 +522,16 @@ export function readEntry(entry) {
       break;
     case 'robots grasp':
       model = readRobotGrasp(result);
+      break;
+    case 'robots micad':
+      model = readMicad(result, extra);
+      break;
+    case 'robots follow':
+    case 'robots navigate':
+      model = readNavigation(result, extra, kind);
+      break;
+    case 'jamming':
+      model = readJamming(result, extra);
       break;
     default:
       throw new ReadError(`unknown kind "${kind}"`);

@@ -12,6 +12,9 @@ import {
   rotZ,
   stepPoint,
   captureTriangleAt,
+  discsAt,
+  lerpPose2,
+  planGroups,
 } from '../src/geom.js';
 
 const close = (a, b, eps = 1e-9) => assert.ok(Math.abs(a - b) < eps, `${a} vs ${b}`);
@@ -36,10 +39,10 @@ const plan = {
   start: pose0,
   robotsStart: [[0, -3], [2, 2], [-2, 2]],
   steps: [
-    { robot: 0, motion: 'line', from: [0, -3], to: [0, -2], poseAfter: pose0 },
-    { robot: 0, motion: 'line', from: [0, -2], to: [0, -2.5], poseAfter: null },
-    { robot: 1, motion: 'arc', from: [2, 2], to: [1.5, 2.4], center: [-2, 2], angle: 0.1, poseAfter: null },
-    { robot: 0, motion: 'line', from: [0, -2.5], to: [0.5, -2], poseAfter: pose1 },
+    { robot: 0, group: 0, motion: 'line', from: [0, -3], to: [0, -2], poseAfter: pose0 },
+    { robot: 0, group: 1, motion: 'line', from: [0, -2], to: [0, -2.5], poseAfter: null },
+    { robot: 1, group: 2, motion: 'arc', from: [2, 2], to: [1.5, 2.4], center: [-2, 2], angle: 0.1, poseAfter: null },
+    { robot: 0, group: 3, motion: 'line', from: [0, -2.5], to: [0.5, -2], poseAfter: pose1 },
   ],
   captureTriangles: [{ robot: 0, triangle: [[0, -3], [-1, -2], [1, -2]] }],
 };
@@ -65,6 +68,49 @@ test('robot timeline: positions, guaranteed poses and the parked robot', () => {
   // The capture triangle follows the pose.
   closeV(captureTriangleAt(plan, 0, { theta: 0, t: [1, 1] })[0], [1, -2]);
   assert.equal(captureTriangleAt(plan, 2, pose0), null);
+});
+
+// A ch. 6 plan: two groups of three simultaneous line motions; the start is
+// immobilized, the first group leaves the polygon caged, the second
+// immobilizes it at pose1.
+const line = (robot, group, from, to, poseAfter = null) => ({ robot, group, motion: 'line', from, to, poseAfter });
+const follow = {
+  start: pose0,
+  startImmobilized: true,
+  robotsStart: [[0, -3], [2, 2], [-2, 2]],
+  steps: [
+    line(0, 0, [0, -3], [1, -3]),
+    line(1, 0, [2, 2], [3, 2]),
+    line(2, 0, [-2, 2], [-1, 2]),
+    line(0, 1, [1, -3], [2, -3]),
+    line(1, 1, [3, 2], [4, 2]),
+    line(2, 1, [-1, 2], [0, 2], pose1),
+  ],
+  captureTriangles: [],
+};
+
+test('grouped plans: the three robots of a group move together', () => {
+  assert.deepEqual(planGroups(follow), [[0, 1, 2], [3, 4, 5]]);
+  const tl = robotTimeline(follow);
+  assert.equal(tl.length, 3);
+  assert.equal(tl[0].immobilized, true);
+  assert.equal(tl[0].poseIndex, 0);
+  assert.equal(tl[1].immobilized, false);
+  assert.equal(tl[1].parked, null);
+  assert.deepEqual(tl[1].robots, [[1, -3], [3, 2], [-1, 2]]);
+  assert.equal(tl[2].immobilized, true);
+  assert.deepEqual(tl[2].pose, pose1);
+  const mid = robotsAt(follow, tl, 1.5);
+  closeV(mid[0], [1.5, -3]);
+  closeV(mid[1], [3.5, 2]);
+  closeV(mid[2], [-0.5, 2]);
+  const p = lerpPose2({ theta: 0, t: [0, 0] }, { theta: 1, t: [2, 4] }, 0.25);
+  close(p.theta, 0.25);
+  closeV(p.t, [0.5, 1]);
+  const d = discsAt({ centers: [[1, 0], [0, 1], [0, 0]] }, { theta: Math.PI / 2, t: [1, 1] });
+  closeV(d[0], [1, 2]);
+  closeV(d[1], [0, 1]);
+  closeV(d[2], [1, 1]);
 });
 
 test('hole windows hold every used cell and centre them', () => {

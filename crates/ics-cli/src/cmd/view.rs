@@ -34,12 +34,7 @@ pub fn run(a: ViewArgs) -> anyhow::Result<()> {
     }
     let dir = OutDir::prepare(&a.out)?;
     let obstacles = match &a.obstacles {
-        Some(f) => Some(
-            ics_io::load_obstacles_file(f)?
-                .iter()
-                .map(|o| o.vertices().iter().map(|p| [p.x, p.y]).collect())
-                .collect(),
-        ),
+        Some(f) => Some(ics_io::load_obstacles_file(f)?),
         None => None,
     };
     let opts = Options {

@@ -3,12 +3,13 @@
 //! maximum ICS V(δ*) (§4.4.1, Lemma 2) and the capture triangles of robot
 //! plans (Lemma 1, §5.3).
 
-use super::inputs::{GraspIn, GraspResultIn, PolyhedronIn, RobotPlanIn};
 use crate::progress::Progress;
 use ics_core::geometry::{ConvexPolygon, ConvexPolyhedron};
 use ics_core::math::{wrap_angle, Point2, Point3, Real};
+use ics_core::report::{PartKind, PartReport};
 use ics_core::Tolerances;
-use ics_gripper::{Grasp, GraspIcs, GripperParams, Quadruple};
+use ics_gripper::{Grasp, GraspIcs, GraspReport, GripperParams, Quadruple};
+use ics_robots::report::PlanReport;
 use serde::Serialize;
 
 /// One slice `T(δ*, θ)` of an ICS region: the positions `(x, y)` of the
@@ -51,25 +52,54 @@ pub struct CaptureOut {
 
 /// A polyhedron from a result's `part`, faces kept in their order (the
 /// results' face numbers refer to it).
-pub fn polyhedron(p: &PolyhedronIn) -> Result<ConvexPolyhedron, String> {
-    let v = p
-        .vertices
-        .iter()
+pub fn polyhedron(p: &PartReport) -> Result<ConvexPolyhedron, String> {
+    if p.kind != PartKind::Polyhedron {
+        return Err("part: expected a polyhedron (\"kind\": \"polyhedron\")".into());
+    }
+    let v = points::<3>(&p.vertices)?
+        .into_iter()
         .map(|c| Point3::new(c[0], c[1], c[2]))
         .collect();
     ConvexPolyhedron::new(v, p.faces.clone(), &Tolerances::default())
         .map_err(|e| format!("part: {e}"))
 }
 
-/// The library's grasp from its JSON. θ₀ and the object frame's origin,
-/// which the JSON does not list, follow from the pose and the bottom face's
-/// frame exactly as the enumeration defines them (R = Rz(θ₀)·B).
+/// A polygon from a result's `part`.
+pub fn polygon(p: &PartReport) -> Result<ConvexPolygon, String> {
+    if p.kind != PartKind::Polygon {
+        return Err("part: expected a polygon (\"kind\": \"polygon\")".into());
+    }
+    let v = points::<2>(&p.vertices)?
+        .into_iter()
+        .map(|c| Point2::new(c[0], c[1]))
+        .collect();
+    ConvexPolygon::new(v, &Tolerances::default()).map_err(|e| format!("part: {e}"))
+}
+
+fn points<const N: usize>(v: &[Vec<f64>]) -> Result<Vec<[f64; N]>, String> {
+    v.iter()
+        .enumerate()
+        .map(|(k, c)| {
+            <[f64; N]>::try_from(c.as_slice()).map_err(|_| {
+                format!(
+                    "part.vertices[{k}]: expected {N} coordinates, got {}",
+                    c.len()
+                )
+            })
+        })
+        .collect()
+}
+
+/// The library's grasp from its JSON, checked against the part: its faces
+/// exist and form a grasp quadruple, and θ₀ and the object frame's origin
+/// follow from the pose and the bottom face's frame exactly as the
+/// enumeration defines them (R = Rz(θ₀)·B).
 fn grasp_of(
     part: &ConvexPolyhedron,
-    g: &GraspIn,
+    g: &Grasp,
     params: &GripperParams,
     k: usize,
-) -> Result<(Grasp, Quadruple), String> {
+) -> Result<Quadruple, String> {
     let nf = part.face_count();
     for f in std::iter::once(g.bottom_face).chain(g.pin_faces) {
         if f >= nf {
@@ -85,27 +115,20 @@ fn grasp_of(
                 g.bottom_face, g.pin_faces
             )
         })?;
-    let pose = g.pose;
-    let rz = pose.rotation * q.bottom.rotation.transpose();
+    let rz = g.pose.rotation * q.bottom.rotation.transpose();
     let theta = rz[(1, 0)].atan2(rz[(0, 0)]);
-    let origin = pose.apply(&q.bottom.origin);
-    let p3 = |a: &[f64; 3]| Point3::new(a[0], a[1], a[2]);
-    Ok((
-        Grasp {
-            bottom_face: g.bottom_face,
-            pin_faces: g.pin_faces,
-            pins: g.pins,
-            pin_tips: g.pin_tips.each_ref().map(p3),
-            jaw_separation: g.jaw_separation,
-            pose,
-            theta,
-            object_xy: [origin.x, origin.y],
-            contacts: g.contacts.each_ref().map(p3),
-            equilibrium_weights: g.equilibrium_weights.clone(),
-            immobility_margin: g.immobility_margin,
-        },
-        q,
-    ))
+    let origin = g.pose.apply(&q.bottom.origin);
+    let scale = part.diameter().max(1.0);
+    if wrap_angle(theta - g.theta).abs() > 1e-6
+        || (origin.x - g.object_xy[0]).abs() > 1e-6 * scale
+        || (origin.y - g.object_xy[1]).abs() > 1e-6 * scale
+    {
+        return Err(format!(
+            "grasps[{k}]: \"theta\" and \"object_xy\" do not follow from the pose and bottom face {} (is the JSON from another part?)",
+            g.bottom_face
+        ));
+    }
+    Ok(q)
 }
 
 /// The slices of one grasp's V(δ*), or `None` when its ICS is not found
@@ -114,21 +137,21 @@ fn grasp_of(
 /// contact sinusoid is not the pose's).
 pub fn grasp_slices(
     part: &ConvexPolyhedron,
-    g: &GraspIn,
+    grasp: &Grasp,
     params: &GripperParams,
     n: usize,
     k: usize,
 ) -> Result<Option<IcsSlices>, String> {
-    let (grasp, q) = grasp_of(part, g, params, k)?;
+    let q = grasp_of(part, grasp, params, k)?;
     let tol = 1e-6;
     let rz = grasp.pose.rotation * q.bottom.rotation.transpose();
     if (rz[(2, 2)] - 1.0).abs() > tol {
         return Err(format!(
             "grasps[{k}]: the pose does not put face {} on the bottom plate",
-            g.bottom_face
+            grasp.bottom_face
         ));
     }
-    let Some(ics) = GraspIcs::from_quadruple(&q, &grasp, params) else {
+    let Some(ics) = GraspIcs::from_quadruple(&q, grasp, params) else {
         return Ok(None);
     };
     if wrap_angle(ics.theta0 - grasp.theta).abs() > tol {
@@ -162,25 +185,18 @@ pub fn grasp_slices(
 
 /// Slices of every grasp of a result, with a progress bar for long runs.
 pub fn grasp_result_slices(
-    r: &GraspResultIn,
+    r: &GraspReport,
     n: usize,
     quiet: bool,
 ) -> Result<Vec<Option<IcsSlices>>, String> {
     let part = polyhedron(&r.part)?;
-    let g = &r.gripper;
-    let params = GripperParams {
-        grid: g.grid,
-        heights: g.heights,
-        pitch: g.pitch,
-        height_step: g.height_step,
-        pin_radius: g.pin_radius,
-        ..Default::default()
-    };
+    let params = r.gripper;
     params.validate().map_err(|e| format!("gripper: {e}"))?;
-    let bar = Progress::new(r.grasps.len() as u64, "ICS slices", quiet);
-    let mut out = Vec::with_capacity(r.grasps.len());
-    for (k, gr) in r.grasps.iter().enumerate() {
-        out.push(grasp_slices(&part, gr, &params, n, k)?);
+    let grasps = r.grasps.as_deref().unwrap_or_default();
+    let bar = Progress::new(grasps.len() as u64, "ICS slices", quiet);
+    let mut out = Vec::with_capacity(grasps.len());
+    for (k, gr) in grasps.iter().enumerate() {
+        out.push(grasp_slices(&part, &gr.grasp, &params, n, k)?);
         bar.set(k as u64 + 1);
     }
     bar.finish();
@@ -190,17 +206,10 @@ pub fn grasp_result_slices(
 /// The capture triangle of every robot of a plan, recomputed from the
 /// polygon, radius, edges and start pose (the planner's own capabilities),
 /// and checked against the plan's `roles`.
-pub fn plan_capture_triangles(r: &RobotPlanIn) -> Result<Vec<CaptureOut>, String> {
-    let pts = r
-        .polygon
-        .vertices
-        .iter()
-        .map(|v| Point2::new(v[0], v[1]))
-        .collect();
-    let poly =
-        ConvexPolygon::new(pts, &Tolerances::default()).map_err(|e| format!("polygon: {e}"))?;
-    let start = r.start;
-    let grasp = ics_robots::immobilizing_grasp(&poly, r.robot_radius, r.edges, start)
+pub fn plan_capture_triangles(r: &PlanReport) -> Result<Vec<CaptureOut>, String> {
+    let poly = polygon(&r.part)?;
+    let radius = r.robots.robot_radius;
+    let grasp = ics_robots::immobilizing_grasp(&poly, radius, r.edges, r.start)
         .map_err(|e| format!("the plan's grasp: {e}"))?;
     let safety = match r.roles.first() {
         Some(role) if role.capture_delta > 0.0 => role.plan_delta / role.capture_delta,
@@ -233,7 +242,8 @@ mod tests {
     use ics_core::math::{rot_z, Pose2, Vector3};
     use ics_gripper::{enumerate_grasps, Pruning};
 
-    fn grasp_in(g: &Grasp) -> GraspIn {
+    /// A grasp through its JSON (12-digit rounding), as `ics view` reads it.
+    fn grasp_in(g: &Grasp) -> Grasp {
         serde_json::from_value(ics_core::output::to_value(g).unwrap())
             .expect("documented grasp JSON")
     }
@@ -343,8 +353,20 @@ mod tests {
             .unwrap()
             .grasps[0];
         let mut gi = grasp_in(g);
-        // Turn the pose about z: θ₀ of the faces no longer matches it.
-        gi.pose.rotation = rot_z(0.4) * g.pose.rotation;
+        // Turn the pose about z: θ₀ and the origin no longer follow from it.
+        let rz = rot_z(0.4);
+        gi.pose.rotation = rz * g.pose.rotation;
+        let e = grasp_slices(&tet, &gi, &params, 5, 7).unwrap_err();
+        assert!(
+            e.starts_with("grasps[7]:") && e.contains("object_xy"),
+            "{e}"
+        );
+        // Turn the whole grasp: consistent, but the pins' contact sinusoid
+        // (fixed by the pins) no longer has its θ₀ there.
+        gi.pose.translation = rz * g.pose.translation;
+        gi.theta = g.theta + 0.4;
+        let o = rz * Vector3::new(g.object_xy[0], g.object_xy[1], 0.0);
+        gi.object_xy = [o.x, o.y];
         let e = grasp_slices(&tet, &gi, &params, 5, 7).unwrap_err();
         assert!(e.starts_with("grasps[7]:") && e.contains("θ₀"), "{e}");
         gi.bottom_face = 9;
@@ -365,7 +387,7 @@ mod tests {
             &ics_robots::report::PlanReport::new(&name, &p, 0, 0.0),
         ))
         .unwrap();
-        let r: RobotPlanIn = serde_json::from_value(v).unwrap();
+        let r: PlanReport = serde_json::from_value(v).unwrap();
         let caps = plan_capture_triangles(&r).unwrap();
         assert_eq!(
             caps.iter().map(|c| c.robot).collect::<Vec<_>>(),
@@ -384,7 +406,7 @@ mod tests {
         );
         // A plan JSON whose roles disagree with its polygon is refused.
         let mut bad = r;
-        bad.robot_radius = 20.0;
+        bad.robots.robot_radius = 20.0;
         assert!(plan_capture_triangles(&bad)
             .unwrap_err()
             .contains("plan_delta"));

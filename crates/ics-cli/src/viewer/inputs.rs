@@ -1,77 +1,16 @@
-//! The fields of each result that the viewer reads, as typed structs: a
-//! result missing one of them is refused (exit 2) before anything is
+//! The fields that the viewer reads from the two results that are not
+//! typed reports of their library yet (`ics fixture`, `ics manipulate`):
+//! a result missing one of them is refused (exit 2) before anything is
 //! written, instead of giving a page that cannot draw it. Field names follow
 //! docs/json.md; unknown fields are ignored. Most fields are only
-//! deserialized (that is the check); the page reads their values.
+//! deserialized (that is the check); the page reads their values. Every
+//! other kind is read through its library's report type (see `mod.rs`).
 #![allow(dead_code)]
 
-use ics_core::math::{Pose2, Pose3};
+use ics_core::math::Pose3;
+use ics_core::report::PartReport;
+use ics_gripper::GripperParams;
 use serde::Deserialize;
-
-/// A polyhedral part.
-#[derive(Deserialize, Debug)]
-pub struct PolyhedronIn {
-    /// Vertices.
-    pub vertices: Vec<[f64; 3]>,
-    /// Faces (vertex loops).
-    pub faces: Vec<Vec<usize>>,
-}
-
-/// A polygon.
-#[derive(Deserialize, Debug)]
-pub struct PolygonIn {
-    /// Vertices, counter-clockwise.
-    pub vertices: Vec<[f64; 2]>,
-}
-
-/// The `gripper` object.
-#[derive(Deserialize, Debug)]
-pub struct GripperIn {
-    /// K.
-    pub grid: usize,
-    /// Hole spacing.
-    pub pitch: f64,
-    /// H.
-    pub heights: usize,
-    /// Height increment.
-    pub height_step: f64,
-    /// Pin tip radius.
-    pub pin_radius: f64,
-}
-
-/// One grasp.
-#[derive(Deserialize, Debug)]
-pub struct GraspIn {
-    /// Face on the bottom plate.
-    pub bottom_face: usize,
-    /// Faces touched by the pins.
-    pub pin_faces: [usize; 3],
-    /// `[column, row, height]` relative to pin 1.
-    pub pins: [[i64; 3]; 3],
-    /// Pin tip centres.
-    pub pin_tips: [[f64; 3]; 3],
-    /// δ₀.
-    pub jaw_separation: f64,
-    /// Part → gripper frame.
-    pub pose: Pose3,
-    /// Contact points.
-    pub contacts: [[f64; 3]; 3],
-    /// λ.
-    pub equilibrium_weights: Vec<f64>,
-    /// The margin (sign per docs/json.md).
-    pub immobility_margin: f64,
-}
-
-/// `ics grasp --json`.
-#[derive(Deserialize, Debug)]
-pub struct GraspResultIn {
-    /// The part.
-    pub part: PolyhedronIn,
-    /// The gripper.
-    pub gripper: GripperIn,
-    /// The grasps.
-    pub grasps: Vec<GraspIn>,
-}
 
 /// A locator.
 #[derive(Deserialize, Debug)]
@@ -124,7 +63,7 @@ pub struct FixtureDeviceIn {
 #[derive(Deserialize, Debug)]
 pub struct FixtureResultIn {
     /// The part.
-    pub part: PolyhedronIn,
+    pub part: PartReport,
     /// The device.
     pub fixture: FixtureDeviceIn,
     /// The fixtures.
@@ -164,97 +103,11 @@ pub struct EndpointIn {
 #[derive(Deserialize, Debug)]
 pub struct ManipulateResultIn {
     /// The part.
-    pub part: PolyhedronIn,
+    pub part: PartReport,
     /// The gripper.
-    pub gripper: GripperIn,
+    pub gripper: GripperParams,
     /// The start.
     pub from: EndpointIn,
     /// The plan (`null` when the goal is unreachable).
     pub plan: Option<Vec<ManipulateStepIn>>,
-}
-
-/// One robot step.
-#[derive(Deserialize, Debug)]
-pub struct RobotStepIn {
-    /// 0, 1 or 2.
-    pub robot: usize,
-    /// `"line"` or `"arc"`.
-    pub motion: String,
-    /// Start of the motion.
-    pub from: [f64; 2],
-    /// End of the motion.
-    pub to: [f64; 2],
-    /// Arc centre.
-    pub center: Option<[f64; 2]>,
-    /// Arc angle.
-    pub angle: Option<f64>,
-    /// The pose when immobilized after the step.
-    pub pose_after: Option<Pose2>,
-}
-
-/// A role of `ics robots plan`.
-#[derive(Deserialize, Debug)]
-pub struct RoleIn {
-    /// The opening robot.
-    pub robot: usize,
-    /// Its capture δ.
-    pub capture_delta: f64,
-    /// The planner's opening.
-    pub plan_delta: f64,
-}
-
-/// `ics robots plan --json`.
-#[derive(Deserialize, Debug)]
-pub struct RobotPlanIn {
-    /// The polygon (`part` in the typed output).
-    #[serde(alias = "part")]
-    pub polygon: PolygonIn,
-    /// Robot radius.
-    pub robot_radius: f64,
-    /// The grasped edges.
-    pub edges: [usize; 3],
-    /// The start pose.
-    pub start: Pose2,
-    /// Robot centres before the first step.
-    pub robots_start: [[f64; 2]; 3],
-    /// One per robot.
-    pub roles: Vec<RoleIn>,
-    /// The steps.
-    pub steps: Vec<RobotStepIn>,
-    /// Counts (`obstacles`: how many obstacles the plan avoided).
-    pub counts: Option<PlanCountsIn>,
-}
-
-/// The counts of `ics robots plan`.
-#[derive(Deserialize, Debug)]
-pub struct PlanCountsIn {
-    /// Obstacles the plan avoided.
-    pub obstacles: Option<usize>,
-}
-
-/// Grasp execution of `ics robots grasp`.
-#[derive(Deserialize, Debug)]
-pub struct ExecutionIn {
-    /// Where the robots are placed.
-    pub place: [[f64; 2]; 3],
-    /// The closing push.
-    pub push: RobotStepIn,
-}
-
-/// `ics robots grasp --json`.
-#[derive(Deserialize, Debug)]
-pub struct RobotGraspIn {
-    /// The polygon.
-    #[serde(alias = "part")]
-    pub polygon: PolygonIn,
-    /// Robot radius.
-    pub robot_radius: f64,
-    /// The pose.
-    pub pose: Pose2,
-    /// δ*.
-    pub delta_star: f64,
-    /// Region I.
-    pub capture_triangle: [[f64; 2]; 3],
-    /// Grasp execution.
-    pub execution: ExecutionIn,
 }

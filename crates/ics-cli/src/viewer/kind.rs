@@ -16,16 +16,28 @@ pub enum Kind {
     RobotsGrasp,
     /// `ics robots plan --json` (§5.4–5.5).
     RobotsPlan,
+    /// `ics robots micad --json` (§6.2).
+    RobotsMicad,
+    /// `ics robots follow --json` (§6.3).
+    RobotsFollow,
+    /// `ics robots navigate --json` (§6.4).
+    RobotsNavigate,
+    /// `ics jamming --json [--sweep ...]` (§7.3–7.4).
+    Jamming,
 }
 
 impl Kind {
     /// Every kind, in the order the docs list them.
-    pub const ALL: [Kind; 5] = [
+    pub const ALL: [Kind; 9] = [
         Kind::Fixture,
         Kind::Grasp,
         Kind::Manipulate,
         Kind::RobotsGrasp,
         Kind::RobotsPlan,
+        Kind::RobotsMicad,
+        Kind::RobotsFollow,
+        Kind::RobotsNavigate,
+        Kind::Jamming,
     ];
 
     /// The subcommand path, as in the results' `command` field.
@@ -36,11 +48,16 @@ impl Kind {
             Kind::Manipulate => "manipulate",
             Kind::RobotsGrasp => "robots grasp",
             Kind::RobotsPlan => "robots plan",
+            Kind::RobotsMicad => "robots micad",
+            Kind::RobotsFollow => "robots follow",
+            Kind::RobotsNavigate => "robots navigate",
+            Kind::Jamming => "jamming",
         }
     }
 
-    /// The kind of a result: its top-level `command` (the conventions'
-    /// typed output), or else its keys (docs/json.md before `command`).
+    /// The kind of a result: its top-level `command` (every typed result
+    /// has one). Results of `ics fixture` and `ics manipulate`, which are
+    /// not typed reports yet, are also recognized by their keys.
     pub fn detect(v: &Value) -> Result<Kind, String> {
         let obj = v.as_object().ok_or_else(|| {
             "not a JSON object (expected the output of an ics command with --json)".to_string()
@@ -58,23 +75,16 @@ impl Kind {
                 });
         }
         let has = |k: &str| obj.contains_key(k);
-        let kind = if has("fixture") && has("part") {
-            Kind::Fixture
-        } else if has("gripper") && has("grasps") {
-            Kind::Grasp
+        if has("fixture") && has("part") {
+            Ok(Kind::Fixture)
         } else if has("gripper") && has("plan") && has("graph") {
-            Kind::Manipulate
-        } else if has("polygon") && has("capture_triangle") && has("execution") {
-            Kind::RobotsGrasp
-        } else if has("polygon") && has("steps") && has("roles") {
-            Kind::RobotsPlan
+            Ok(Kind::Manipulate)
         } else {
-            return Err(format!(
-                "not a result the viewer knows (it shows the --json output of: {})",
+            Err(format!(
+                "not a result the viewer knows: no \"command\" field (it shows the --json output of: {})",
                 Self::list()
-            ));
-        };
-        Ok(kind)
+            ))
+        }
     }
 
     fn list() -> String {
@@ -95,37 +105,33 @@ mod tests {
     fn command_field_wins_over_keys() {
         let v = json!({"command": "robots plan", "gripper": {}, "grasps": []});
         assert_eq!(Kind::detect(&v), Ok(Kind::RobotsPlan));
-        let e = Kind::detect(&json!({"command": "jamming"})).unwrap_err();
-        assert!(e.contains("jamming"), "{e}");
+        for k in Kind::ALL {
+            assert_eq!(Kind::detect(&json!({"command": k.command()})), Ok(k));
+        }
+        let e = Kind::detect(&json!({"command": "jamming four-robots"})).unwrap_err();
+        assert!(
+            e.contains("four-robots") && e.contains("ics robots navigate"),
+            "{e}"
+        );
     }
 
     #[test]
-    fn keys_of_each_documented_result() {
+    fn untyped_results_by_their_keys() {
         let cases = [
             (
                 json!({"part": {}, "fixture": {}, "fixtures": []}),
                 Kind::Fixture,
             ),
             (
-                json!({"part": {}, "gripper": {}, "grasps": []}),
-                Kind::Grasp,
-            ),
-            (
                 json!({"part": {}, "gripper": {}, "graph": {}, "plan": null}),
                 Kind::Manipulate,
-            ),
-            (
-                json!({"polygon": {}, "capture_triangle": [], "execution": {}}),
-                Kind::RobotsGrasp,
-            ),
-            (
-                json!({"polygon": {}, "steps": [], "roles": []}),
-                Kind::RobotsPlan,
             ),
         ];
         for (v, k) in cases {
             assert_eq!(Kind::detect(&v), Ok(k), "{v}");
         }
+        // Typed results need their command: the old key forms are gone.
+        assert!(Kind::detect(&json!({"part": {}, "gripper": {}, "grasps": []})).is_err());
         assert!(Kind::detect(&json!({"name": "tetrahedron"})).is_err());
         assert!(Kind::detect(&json!([1, 2])).is_err());
     }

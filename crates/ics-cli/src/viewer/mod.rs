@@ -9,15 +9,26 @@
 //! `(window.ICS_DATA = window.ICS_DATA || []).push({kind, source, result,
 //! extra})`.
 
+mod ch6;
 mod extra;
 mod inputs;
+mod jamming;
 mod kind;
 
+pub use ch6::{FollowOut, MicadOut};
 pub use extra::{CaptureOut, IcsSlices};
+pub use jamming::JammingOut;
 pub use kind::Kind;
 
 use crate::error::InputError;
-use inputs::{FixtureResultIn, GraspResultIn, ManipulateResultIn, RobotGraspIn, RobotPlanIn};
+use ics_core::geometry::ConvexPolygon;
+use ics_friction::report::JammingReport;
+use ics_gripper::GraspReport;
+use ics_robots::report::{
+    GraspReport as RobotGraspReport, MicadReport, NavigationReport, PlanReport,
+};
+use ics_robots::Step;
+use inputs::{FixtureResultIn, ManipulateResultIn};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -35,8 +46,9 @@ const PLACEHOLDER: &str = "<!-- ICS_DATA_SCRIPTS -->";
 pub struct Options {
     /// Slices per ICS region (at least 2).
     pub slices: usize,
-    /// Obstacles (vertex lists) drawn with robot plans, which do not list them.
-    pub obstacles: Option<Vec<Vec<[f64; 2]>>>,
+    /// Obstacles drawn with robot plans and navigations, which do not list
+    /// them.
+    pub obstacles: Option<Vec<ConvexPolygon>>,
     /// No progress bar.
     pub quiet: bool,
 }
@@ -60,9 +72,18 @@ pub struct Extra {
     /// Capture triangles of a robot plan's robots (polygon frame).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub capture_triangles: Option<Vec<CaptureOut>>,
-    /// Obstacles of a robot plan.
+    /// Obstacles of a robot plan or navigation (vertex lists).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub obstacles: Option<Vec<Vec<[f64; 2]>>>,
+    /// The groups of a path-following plan.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub follow: Option<FollowOut>,
+    /// The MICaD triples of `ics robots micad`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub micads: Option<Vec<MicadOut>>,
+    /// The configurations of a jamming result.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jamming: Option<JammingOut>,
 }
 
 /// One result ready for the page.
@@ -103,7 +124,9 @@ fn typed<'a, T: Deserialize<'a>>(source: &str, v: &'a Value, kind: Kind) -> anyh
 }
 
 /// Check one result (the bytes of `source`) and compute what the page
-/// needs for it. Every problem is an input error naming `source`.
+/// needs for it. Every problem is an input error naming `source`. Each
+/// kind is read through its library's report type (fixtures and
+/// manipulation plans through `inputs`, until those are typed).
 pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Entry> {
     let result: Value = serde_json::from_slice(bytes).map_err(|e| {
         bad(
@@ -117,24 +140,29 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
     })?;
     let kind = Kind::detect(&result).map_err(|e| bad(source, e))?;
     let mut extra = Extra::default();
+    let err = |e: String| bad(source, e);
     match kind {
         Kind::Fixture => {
             let r: FixtureResultIn = typed(source, &result, kind)?;
-            extra::polyhedron(&r.part).map_err(|e| bad(source, e))?;
+            extra::polyhedron(&r.part).map_err(err)?;
             if r.fixtures.is_none() {
                 return Err(bad(source, "a --count-only fixture result lists no fixture to show; run ics fixture without --count-only (with --limit N for big runs)"));
             }
         }
         Kind::Grasp => {
-            let r: GraspResultIn = typed(source, &result, kind)?;
-            extra.ics = Some(
-                extra::grasp_result_slices(&r, opts.slices.max(2), opts.quiet)
-                    .map_err(|e| bad(source, e))?,
-            );
+            let r: GraspReport = typed(source, &result, kind)?;
+            if r.grasps.is_none() {
+                return Err(bad(
+                    source,
+                    "a --count-only grasp result lists no grasp to show; run ics grasp without --count-only",
+                ));
+            }
+            extra.ics =
+                Some(extra::grasp_result_slices(&r, opts.slices.max(2), opts.quiet).map_err(err)?);
         }
         Kind::Manipulate => {
             let r: ManipulateResultIn = typed(source, &result, kind)?;
-            extra::polyhedron(&r.part).map_err(|e| bad(source, e))?;
+            extra::polyhedron(&r.part).map_err(err)?;
             match &r.plan {
                 Some(p) if !p.is_empty() => {}
                 _ => {
@@ -146,15 +174,34 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
             }
         }
         Kind::RobotsPlan => {
-            let r: RobotPlanIn = typed(source, &result, kind)?;
-            check_steps(source, r.steps.iter())?;
-            extra.capture_triangles =
-                Some(extra::plan_capture_triangles(&r).map_err(|e| bad(source, e))?);
-            extra.obstacles = plan_obstacles(source, &r, opts)?;
+            let r: PlanReport = typed(source, &result, kind)?;
+            check_steps(source, "steps", r.steps.iter())?;
+            extra.capture_triangles = Some(extra::plan_capture_triangles(&r).map_err(err)?);
+            extra.obstacles = plan_obstacles(source, r.counts.obstacles, opts)?;
         }
         Kind::RobotsGrasp => {
-            let r: RobotGraspIn = typed(source, &result, kind)?;
-            check_steps(source, std::iter::once(&r.execution.push))?;
+            let r: RobotGraspReport = typed(source, &result, kind)?;
+            extra::polygon(&r.part).map_err(err)?;
+            check_steps(source, "execution.push", std::iter::once(&r.execution.push))?;
+        }
+        Kind::RobotsMicad => {
+            let r: MicadReport = typed(source, &result, kind)?;
+            extra.micads = Some(ch6::micad_triples(&r).map_err(err)?);
+        }
+        Kind::RobotsFollow | Kind::RobotsNavigate => {
+            let r: NavigationReport = typed(source, &result, kind)?;
+            check_steps(source, "steps", r.steps.iter())?;
+            extra.obstacles = plan_obstacles(source, r.counts.obstacles, opts)?;
+            let given = extra
+                .obstacles
+                .is_some()
+                .then(|| opts.obstacles.as_deref())
+                .flatten();
+            extra.follow = Some(ch6::follow_groups(&r, given).map_err(err)?);
+        }
+        Kind::Jamming => {
+            let r: JammingReport = typed(source, &result, kind)?;
+            extra.jamming = Some(jamming::jamming_contacts(&r).map_err(err)?);
         }
     }
     Ok(Entry {
@@ -169,13 +216,16 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
 /// that many (a plan without obstacles gets none).
 fn plan_obstacles(
     source: &str,
-    r: &RobotPlanIn,
+    avoided: usize,
     opts: &Options,
 ) -> anyhow::Result<Option<Vec<Vec<[f64; 2]>>>> {
-    let avoided = r.counts.as_ref().and_then(|c| c.obstacles).unwrap_or(0);
     match &opts.obstacles {
         _ if avoided == 0 => Ok(None),
-        Some(o) if o.len() == avoided => Ok(Some(o.clone())),
+        Some(o) if o.len() == avoided => Ok(Some(
+            o.iter()
+                .map(|p| p.vertices().iter().map(|v| [v.x, v.y]).collect())
+                .collect(),
+        )),
         Some(o) => Err(bad(
             source,
             format!(
@@ -192,35 +242,24 @@ fn plan_obstacles(
     }
 }
 
+/// The robot of every step is one of the three (the motion's shape is
+/// checked by its type).
 fn check_steps<'a>(
     source: &str,
-    steps: impl Iterator<Item = &'a inputs::RobotStepIn>,
+    what: &str,
+    steps: impl Iterator<Item = &'a Step>,
 ) -> anyhow::Result<()> {
     for (k, s) in steps.enumerate() {
         if s.robot > 2 {
+            let at = if what == "steps" {
+                format!("steps[{k}]")
+            } else {
+                what.to_string()
+            };
             return Err(bad(
                 source,
-                format!(
-                    "steps[{k}]: robot {} (there are three robots, 0 to 2)",
-                    s.robot
-                ),
+                format!("{at}: robot {} (there are three robots, 0 to 2)", s.robot),
             ));
-        }
-        match s.motion.as_str() {
-            "line" => {}
-            "arc" if s.center.is_some() && s.angle.is_some() => {}
-            "arc" => {
-                return Err(bad(
-                    source,
-                    format!("steps[{k}]: an arc needs \"center\" and \"angle\""),
-                ))
-            }
-            m => {
-                return Err(bad(
-                    source,
-                    format!("steps[{k}]: motion \"{m}\" is neither \"line\" nor \"arc\""),
-                ))
-            }
         }
     }
     Ok(())
@@ -271,11 +310,19 @@ mod tests {
             (b"{\"name\": \"x\"}", "not a result the viewer knows"),
             (
                 b"{\"part\": {}, \"gripper\": {}, \"grasps\": [{}]}",
+                "no \"command\" field",
+            ),
+            (
+                b"{\"command\": \"grasp\", \"part\": {\"name\": \"t\", \"kind\": \"polyhedron\"}, \"gripper\": {}, \"grasps\": [{}]}",
                 "not a valid `ics grasp --json` result: part: missing field `vertices`",
             ),
             (
-                br#"{"part": {"vertices": [], "faces": []}, "gripper": {"grid": 5, "pitch": 1, "heights": 10, "height_step": 1, "pin_radius": null}, "grasps": []}"#,
-                "gripper.pin_radius: invalid type: null, expected f64",
+                br#"{"command": "robots plan", "part": {"name": "t", "kind": "polygon", "vertices": [], "faces": [], "normals": []}, "robots": {"robot_radius": null}}"#,
+                "robots.robot_radius: invalid type: null, expected f64",
+            ),
+            (
+                br#"{"command": "jamming four-robots"}"#,
+                "the viewer does not show \"jamming four-robots\" results",
             ),
         ] {
             let e = prepare("in.json", bytes, &o).unwrap_err();

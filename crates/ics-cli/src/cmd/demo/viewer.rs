@@ -36,10 +36,7 @@ const RESULTS: [(&str, &str); 7] = [
 ];
 
 pub fn section(r: &mut Report) -> anyhow::Result<()> {
-    let obstacles = ics_io::parse_obstacles(OBSTACLES, "data/parts/obstacles.json")?
-        .iter()
-        .map(|o| o.vertices().iter().map(|p| [p.x, p.y]).collect())
-        .collect();
+    let obstacles = ics_io::parse_obstacles(OBSTACLES, "data/parts/obstacles.json")?;
     let mut entries = Vec::new();
     let mut items = String::new();
     for (k, (rel, what)) in RESULTS.iter().enumerate() {
