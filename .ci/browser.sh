@@ -58,8 +58,11 @@ obstacles=$root/data/parts/obstacles.json
 "$ics" manipulate tetrahedron --from node:0 --to node:100 --json --quiet > "$work/manipulate.json"
 "$ics" robots plan triangle --robot-radius 31 --start 0,0,0 --goal 650,120,1 --obstacles "$obstacles" --json > "$work/plan.json"
 "$ics" robots grasp triangle --robot-radius 31 --json > "$work/robots-grasp.json"
+"$ics" robots micad pentagon --robot-radius 5 --json > "$work/micad.json"
+"$ics" robots navigate triangle --robot-radius 31 --start 0,0,0 --goal 650,120,1 --obstacles "$obstacles" --json > "$work/navigate.json"
+"$ics" jamming triangle --friction-angle 20 --robot-radius 5 --sweep direction --steps 40 --json > "$work/jamming.json"
 (cd "$work" && "$ics" view fixture.json grasp.json manipulate.json plan.json robots-grasp.json \
-    --obstacles "$obstacles" --out view --quiet)
+    micad.json navigate.json jamming.json --obstacles "$obstacles" --out view --quiet)
 shots=$root/target/browser-shots
 rm -rf "$shots"
 (cd viewer && node browser/check.mjs "$work/view" "$shots")

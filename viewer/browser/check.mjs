@@ -7,11 +7,16 @@
 //  - picking an object in 3D names it;
 //  - the ICS slice slider changes the slice shown;
 //  - the plan slider moves the robots (their centres and the pixels), and
-//    moves the pins of the in-hand manipulation plan.
+//    moves the pins of the in-hand manipulation plan;
+//  - picking a MICaD triple changes the discs drawn; the group slider of a
+//    navigation moves the three robots together and ends at robots_final;
+//    the orientation slider of a jamming result turns the polygon and
+//    marks the jamming range, and its sweep is plotted.
 //
 // Usage: node browser/check.mjs VIEWER_DIR SHOTS_DIR
 // The folder must hold, in this order: a fixture result, a grasp result,
-// a manipulation plan, a robot plan and a robot grasp.
+// a manipulation plan, a robot plan, a robot grasp, a MICaD result, a
+// navigation and a jamming sweep.
 
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
@@ -215,6 +220,56 @@ try {
   const a1 = await shot('#view2d', 'robots-grasp-pushed.png');
   check('robots grasp: the slider pushes robot 0 in', q0 !== q1 && changed(a0, a1) > 100);
   await page.screenshot({ path: join(shots, 'page-robots-grasp.png') });
+
+  // 5: MICaD triples, a list drawn in 2D.
+  check('result 5 is a MICaD result', (await open(5)) === 'robots micad');
+  const c0 = await shot('#view2d', 'micad.png');
+  const cb = nonBackground(c0, BG2D);
+  check('micad: 2D canvas is not blank', cb.n > 0.01 * cb.total, `${cb.n} pixels drawn`);
+  const cNumbers0 = await page.locator('#numbers').innerText();
+  const nTriples = await page.locator('#items button').count();
+  await page.locator(`#items button[data-index="${nTriples - 1}"]`).click();
+  const c1 = await shot('#view2d', 'micad-picked.png');
+  const cNumbers1 = await page.locator('#numbers').innerText();
+  check('micad: picking a triple changes its discs and numbers', nTriples > 1 && cNumbers0 !== cNumbers1 && /disc radius/.test(cNumbers1) && changed(c0, c1) > 100, `${nTriples} triples`);
+
+  // 6: navigation (ch. 6): groups of three simultaneous motions.
+  check('result 6 is a navigation', (await open(6)) === 'robots navigate');
+  const n0 = await shot('#view2d', 'navigate-start.png');
+  const nb0 = nonBackground(n0, BG2D);
+  check('navigate: 2D canvas is not blank', nb0.n > 0.01 * nb0.total, `${nb0.n} pixels drawn`);
+  const npos0 = JSON.parse(await page.locator('#view2d').getAttribute('data-robots'));
+  const nmax = Number(await page.locator('#slider').getAttribute('max'));
+  await page.evaluate((t) => window.icsViewer.seek(t), Math.floor(nmax / 2) + 0.5);
+  const npos1 = JSON.parse(await page.locator('#view2d').getAttribute('data-robots'));
+  const caged = await page.locator('#numbers').innerText();
+  await shot('#view2d', 'navigate-middle.png');
+  const moved = npos1.filter((p, i) => Math.hypot(p[0] - npos0[i][0], p[1] - npos0[i][1]) > 1e-6).length;
+  check('navigate: the group slider moves all three robots', moved === 3, `${moved} robots moved`);
+  check('navigate: between groups the polygon is only caged', /caged but loose/.test(caged));
+  await setRange('#slider', nmax);
+  const n1 = await shot('#view2d', 'navigate-end.png');
+  const nend = JSON.parse(await page.locator('#view2d').getAttribute('data-robots'));
+  const nfinal = await page.evaluate(() => window.ICS_DATA[6].result.robots_final);
+  const nerr = Math.max(...nend.flatMap((p, i) => p.map((x, j) => Math.abs(x - nfinal[i][j]))));
+  check('navigate: the last group puts the robots at robots_final', nerr < 1e-4 && changed(n0, n1) > 100, `${nmax} groups, max error ${nerr.toExponential(2)}`);
+  check('navigate: at the end the pose is guaranteed', /immobilized/.test(await page.locator('#numbers').innerText()));
+
+  // 7: jamming with a sweep (ch. 7).
+  check('result 7 is a jamming result', (await open(7)) === 'jamming');
+  const j0 = await shot('#view2d', 'jamming-immobilized.png');
+  const jb = nonBackground(j0, BG2D);
+  check('jamming: 2D canvas is not blank', jb.n > 0.01 * jb.total, `${jb.n} pixels drawn`);
+  const th0 = await page.locator('#view2d').getAttribute('data-theta');
+  const jN0 = await page.locator('#numbers').innerText();
+  await setRange('#slider', 0);
+  const j1 = await shot('#view2d', 'jamming-first.png');
+  const th1 = await page.locator('#view2d').getAttribute('data-theta');
+  const jN1 = await page.locator('#numbers').innerText();
+  check('jamming: the slider turns the polygon', th0 !== th1 && changed(j0, j1) > 100, `θ ${th0} → ${th1}`);
+  check('jamming: the numbers tell where the push can jam', /possible: the push can jam/.test(jN0) && /none: no jamming here/.test(jN1));
+  check('jamming: the sweep is plotted', (await page.locator('#sweep2d').isVisible()) && nonBackground(await shot('#sweep2d', 'jamming-sweep.png'), BG2D).n > 2000);
+  await page.screenshot({ path: join(shots, 'page-jamming.png') });
   await open(0);
   await page.screenshot({ path: join(shots, 'page-fixture.png') });
 } catch (e) {

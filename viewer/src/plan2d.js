@@ -63,22 +63,27 @@ export function path(ctx, tf, pts) {
   ctx.closePath();
 }
 
-/** Draw the robots' paths up to time t (lines and arcs, one colour per robot). */
-function trails(ctx, tf, plan, t) {
-  const n = Math.min(plan.steps.length, Math.ceil(t));
+/**
+ * Draw the robots' paths up to time t (lines and arcs, one colour per
+ * robot); group g of `groups` (step indices) runs from t = g to g + 1.
+ */
+function trails(ctx, tf, plan, groups, t) {
+  const n = Math.min(groups.length, Math.ceil(t));
   ctx.lineWidth = 1.2;
-  for (let k = 0; k < n; k++) {
-    const s = plan.steps[k];
-    const u = Math.min(1, t - k);
-    ctx.strokeStyle = ROBOT_COLORS[s.robot] + '99';
-    ctx.beginPath();
-    const m = s.motion === 'arc' ? 12 : 1;
-    for (let j = 0; j <= m; j++) {
-      const q = tf.map(stepPoint(s, (u * j) / m));
-      if (j === 0) ctx.moveTo(q[0], q[1]);
-      else ctx.lineTo(q[0], q[1]);
+  for (let g = 0; g < n; g++) {
+    const u = Math.min(1, t - g);
+    for (const k of groups[g]) {
+      const s = plan.steps[k];
+      ctx.strokeStyle = ROBOT_COLORS[s.robot] + '99';
+      ctx.beginPath();
+      const m = s.motion === 'arc' ? 12 : 1;
+      for (let j = 0; j <= m; j++) {
+        const q = tf.map(stepPoint(s, (u * j) / m));
+        if (j === 0) ctx.moveTo(q[0], q[1]);
+        else ctx.lineTo(q[0], q[1]);
+      }
+      ctx.stroke();
     }
-    ctx.stroke();
   }
 }
 
@@ -213,7 +218,7 @@ export function drawPlan(canvas, plan, extent, timeline, robots, state, t) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  trails(ctx, tf, plan, t);
+  trails(ctx, tf, plan, timeline.groups, t);
   robots.forEach((p, i) => {
     const q = tf.map(p);
     ctx.beginPath();

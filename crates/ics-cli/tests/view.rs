@@ -314,6 +314,9 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
     unreachable["plan"] = Value::Null;
     unreachable["steps"] = Value::Null;
     std::fs::write(d.join("noplan.json"), unreachable.to_string()).unwrap();
+    unreachable["command"] = Value::from("jamming four-robots");
+    std::fs::write(d.join("four.json"), unreachable.to_string()).unwrap();
+    // A manipulation result labelled as another command.
     unreachable["command"] = Value::from("jamming");
     std::fs::write(d.join("jamming.json"), unreachable.to_string()).unwrap();
     // A robot grasp whose push is not a line or arc.
@@ -321,7 +324,13 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
         serde_json::from_slice(&std::fs::read(d.join("rgrasp.json")).unwrap()).unwrap();
     bad_step["execution"]["push"]["motion"] = Value::from("teleport");
     std::fs::write(d.join("step.json"), bad_step.to_string()).unwrap();
-    let cases: [(&[&str], &str); 8] = [
+    // A robot grasp of another polygon: its typed report still reads, but
+    // the polygon is checked.
+    let mut square = bad_step.clone();
+    square["execution"]["push"]["motion"] = Value::from("line");
+    square["part"]["kind"] = Value::from("polyhedron");
+    std::fs::write(d.join("kind.json"), square.to_string()).unwrap();
+    let cases: [(&[&str], &str); 10] = [
         (&["view", "missing.json"], "missing.json: cannot read"),
         (
             &["view", "rgrasp.json", "broken.json"],
@@ -340,12 +349,20 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
             "noplan.json: the result has no plan",
         ),
         (
+            &["view", "four.json"],
+            "four.json: the viewer does not show \"jamming four-robots\" results",
+        ),
+        (
             &["view", "jamming.json"],
-            "jamming.json: the viewer does not show \"jamming\" results",
+            "jamming.json: not a valid `ics jamming --json` result: part.kind",
         ),
         (
             &["view", "step.json"],
-            "step.json: steps[0]: motion \"teleport\"",
+            "step.json: not a valid `ics robots grasp --json` result: execution.push.motion: unknown variant `teleport`",
+        ),
+        (
+            &["view", "kind.json"],
+            "kind.json: part: expected a polygon",
         ),
         (
             &["view", "rgrasp.json", "--slices", "1"],
@@ -466,6 +483,156 @@ fn obstacles_go_only_to_the_plans_that_avoided_them() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr)
         .contains("around.json: the plan avoided 2 obstacles but --obstacles gives 1"));
+    assert!(!d.join("w").exists());
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn writes_the_capture_disc_navigation_and_jamming_kinds() {
+    let d = scratch("ch6");
+    let obstacles = repo().join("data/parts/obstacles.json");
+    let obstacles = obstacles.to_str().unwrap();
+    let micad = [
+        "robots",
+        "micad",
+        "pentagon",
+        "--robot-radius",
+        "5",
+        "--json",
+    ];
+    result(&d, "micad.json", &micad);
+    let nav = [
+        "robots",
+        "navigate",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--start",
+        "0,0,0",
+        "--goal",
+        "650,120,1",
+        "--obstacles",
+        obstacles,
+        "--json",
+    ];
+    result(&d, "nav.json", &nav);
+    let follow = [
+        "robots",
+        "follow",
+        "triangle",
+        "--robot-radius",
+        "31",
+        "--path",
+        "nav.json",
+        "--json",
+    ];
+    let o = ics(&follow, &d);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::write(d.join("follow.json"), &o.stdout).unwrap();
+    let jam = [
+        "jamming",
+        "triangle",
+        "--friction-angle",
+        "20",
+        "--robot-radius",
+        "5",
+        "--sweep",
+        "direction",
+        "--steps",
+        "9",
+        "--json",
+    ];
+    result(&d, "jam.json", &jam);
+    let o = ics(
+        &[
+            "view",
+            "micad.json",
+            "nav.json",
+            "follow.json",
+            "jam.json",
+            "--obstacles",
+            obstacles,
+            "--out",
+            "v",
+        ],
+        &d,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let e = entries(&d.join("v"));
+    let kinds: Vec<&str> = e.iter().map(|x| x["kind"].as_str().unwrap()).collect();
+    assert_eq!(
+        kinds,
+        [
+            "robots micad",
+            "robots navigate",
+            "robots follow",
+            "jamming"
+        ]
+    );
+    // MICaD: one entry per triple with discs, the chosen one first, each with
+    // its envelope.
+    let m = &e[0];
+    let micads = m["extra"]["micads"].as_array().unwrap();
+    let with_discs = m["result"]["counts"]["with_discs"].as_u64().unwrap() as usize;
+    assert_eq!(micads.len(), with_discs);
+    assert_eq!(micads[0]["edges"], m["result"]["edges"]);
+    assert_eq!(micads[0]["radius"], m["result"]["radius"]);
+    assert!(micads
+        .iter()
+        .all(|x| !x["envelope"].as_array().unwrap().is_empty()));
+    // Navigation: one group per three steps, each with the path pose that
+    // holds it and its swept envelope; the obstacles go with it.
+    let n = &e[1];
+    let groups = n["extra"]["follow"]["groups"].as_array().unwrap();
+    assert_eq!(
+        groups.len(),
+        n["result"]["counts"]["groups"].as_u64().unwrap() as usize
+    );
+    assert_eq!(
+        3 * groups.len(),
+        n["result"]["steps"].as_array().unwrap().len()
+    );
+    assert!(groups.iter().all(|g| g["envelope"]["outlines"]
+        .as_array()
+        .is_some_and(|o| !o.is_empty())));
+    assert_eq!(n["extra"]["obstacles"].as_array().unwrap().len(), 2);
+    // Path following avoided no obstacle: none are drawn with it.
+    assert!(e[2]["extra"].get("obstacles").is_none());
+    assert!(!e[2]["extra"]["follow"]["groups"]
+        .as_array()
+        .unwrap()
+        .is_empty());
+    // Jamming: configurations across the orientations, the ones in
+    // [θ′, θ″] marked.
+    let j = &e[3];
+    let (cw, ccw) = (
+        j["result"]["theta_cw"].as_f64().unwrap(),
+        j["result"]["theta_ccw"].as_f64().unwrap(),
+    );
+    let contacts = j["extra"]["jamming"]["contacts"].as_array().unwrap();
+    assert!(contacts.len() > 20);
+    for c in contacts {
+        let th = c["theta"].as_f64().unwrap();
+        let inside = th >= cw - 1e-9 && th <= ccw + 1e-9;
+        assert_eq!(c["jams"].as_bool().unwrap(), inside, "θ = {th}");
+    }
+    assert!(contacts.iter().any(|c| !c["jams"].as_bool().unwrap()));
+
+    // A navigation read against another robot radius is refused, naming it.
+    let mut other: Value =
+        serde_json::from_slice(&std::fs::read(d.join("nav.json")).unwrap()).unwrap();
+    other["robots"]["robot_radius"] = Value::from(20.0);
+    std::fs::write(d.join("other.json"), other.to_string()).unwrap();
+    let o = ics(
+        &["view", "other.json", "--obstacles", obstacles, "--out", "w"],
+        &d,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("other.json: micad: the discs of edges"),
+        "{err}"
+    );
     assert!(!d.join("w").exists());
     std::fs::remove_dir_all(&d).ok();
 }
