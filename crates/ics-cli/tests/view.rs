@@ -354,7 +354,7 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
         ),
         (
             &["view", "jamming.json"],
-            "jamming.json: not a valid `ics jamming --json` result: part.kind",
+            "jamming.json: not a valid `ics jamming --json` result: missing field `friction`",
         ),
         (
             &["view", "step.json"],

@@ -6,6 +6,7 @@
 //! (§6.3–6.4).
 
 use super::extra::polygon;
+use crate::progress::Progress;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{Point2, Pose2, Real};
 use ics_robots::clearance::ObstacleSet;
@@ -149,10 +150,12 @@ pub fn micad_triples(r: &MicadReport) -> Result<Vec<MicadOut>, String> {
 /// The groups of a path-following plan, checked: three line motions per
 /// group (robots 0, 1, 2), each robot starting where it stopped, inside
 /// the capture discs of the path pose `p(s)` and ending inside those of
-/// `p(s + δ)`; the last group immobilizes the final pose.
+/// `p(s + δ)`; the last group immobilizes the final pose. A progress bar
+/// on stderr for long plans unless `quiet`.
 pub fn follow_groups(
     r: &NavigationReport,
     obstacles: Option<&[ConvexPolygon]>,
+    quiet: bool,
 ) -> Result<FollowOut, String> {
     let poly = polygon(&r.part)?;
     let m = micad_of(&poly, r.robots.robot_radius, &r.micad, "micad")?;
@@ -180,7 +183,9 @@ pub fn follow_groups(
     let every = n_groups.div_ceil(MAX_ENVELOPES);
     let mut s = 0.0;
     let mut groups = Vec::with_capacity(n_groups);
+    let bar = Progress::new(n_groups as u64, "groups", quiet);
     for g in 0..n_groups {
+        bar.set(g as u64);
         let three = &r.steps[3 * g..3 * g + 3];
         let mut to = q;
         let mut delta = None;
@@ -262,6 +267,7 @@ pub fn follow_groups(
         q = to;
         s += delta;
     }
+    bar.finish();
     let last = &r.steps[r.steps.len() - 1];
     let fin = m.robots_at(&r.final_pose);
     if last.pose_after.is_none() || (0..3).any(|i| (q[i] - fin[i]).norm() > tol) {
@@ -309,7 +315,7 @@ mod tests {
     #[test]
     fn groups_hold_the_robots_and_envelopes_stay_clear() {
         let (r, obstacles) = navigation();
-        let out = follow_groups(&r, Some(&obstacles)).unwrap();
+        let out = follow_groups(&r, Some(&obstacles), true).unwrap();
         assert_eq!(out.groups.len(), r.counts.groups);
         let set = ObstacleSet::new(obstacles.clone());
         let poly = polygon(&r.part).unwrap();
@@ -365,19 +371,21 @@ mod tests {
         let (r, _) = navigation();
         let mut bad = r.clone();
         bad.robots.robot_radius = 25.0;
-        assert!(follow_groups(&bad, None).unwrap_err().contains("radius"));
+        assert!(follow_groups(&bad, None, true)
+            .unwrap_err()
+            .contains("radius"));
         let mut bad = r.clone();
         bad.path[1].translation.x += 40.0;
-        let e = follow_groups(&bad, None).unwrap_err();
+        let e = follow_groups(&bad, None, true).unwrap_err();
         assert!(e.contains("capture discs"), "{e}");
         let mut bad = r.clone();
         bad.steps[4].group = 7;
-        assert!(follow_groups(&bad, None)
+        assert!(follow_groups(&bad, None, true)
             .unwrap_err()
             .starts_with("steps[4]: expected robot 1 of group 1"));
         let mut bad = r;
         bad.steps.pop();
-        assert!(follow_groups(&bad, None)
+        assert!(follow_groups(&bad, None, true)
             .unwrap_err()
             .contains("groups of three"));
     }
@@ -401,8 +409,7 @@ mod tests {
         assert_eq!(out.len(), 1);
         assert_eq!(out[0].summary, r.micad);
         assert_eq!(out[0].envelope.len(), MICAD_SAMPLES);
-        // Every outline K(θ) holds the polygon placed at a vertex of T(θ):
-        // the immobilized polygon itself lies inside the envelope's hull.
+        // A report whose radius is not the library's for its triple.
         let mut bad = r;
         bad.micad.radius *= 1.5;
         assert!(micad_triples(&bad).unwrap_err().contains("not"));

@@ -197,7 +197,7 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
                 .is_some()
                 .then(|| opts.obstacles.as_deref())
                 .flatten();
-            extra.follow = Some(ch6::follow_groups(&r, given).map_err(err)?);
+            extra.follow = Some(ch6::follow_groups(&r, given, opts.quiet).map_err(err)?);
         }
         Kind::Jamming => {
             let r: JammingReport = typed(source, &result, kind)?;
