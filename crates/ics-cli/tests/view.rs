@@ -358,7 +358,7 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
         ),
         (
             &["view", "step.json"],
-            "step.json: not a valid `ics robots grasp --json` result: execution.push.motion: unknown variant `teleport`",
+            "step.json: not a valid `ics robots grasp --json` result: execution.push: unknown variant `teleport`",
         ),
         (
             &["view", "kind.json"],
