@@ -195,7 +195,7 @@ pub fn prepare(source: &str, bytes: &[u8], opts: &Options) -> anyhow::Result<Ent
             let given = extra
                 .obstacles
                 .is_some()
-                .then(|| opts.obstacles.as_deref())
+                .then_some(opts.obstacles.as_deref())
                 .flatten();
             extra.follow = Some(ch6::follow_groups(&r, given, opts.quiet).map_err(err)?);
         }
