@@ -7,7 +7,7 @@
 //! other kind is read through its library's report type (see `mod.rs`).
 #![allow(dead_code)]
 
-use ics_core::math::Pose3;
+use ics_core::math::{Pose2, Pose3};
 use ics_core::report::PartReport;
 use ics_gripper::GripperParams;
 use serde::Deserialize;
