@@ -31,6 +31,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             schema_for!(Document<'static, ics_fixture::FixtureReport>),
         ),
         (
+            "manipulate",
+            schema_for!(Document<'static, ics_gripper::ManipulationReport>),
+        ),
+        (
             "robots-grasp",
             schema_for!(Document<'static, ics_robots::report::GraspReport>),
         ),
@@ -57,6 +61,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
         (
             "jamming-four-robots",
             schema_for!(Document<'static, ics_friction::report::FourRobotReport>),
+        ),
+        (
+            "simulate",
+            schema_for!(Document<'static, ics_sim::SimReport>),
         ),
     ];
     for (name, s) in v.iter_mut() {

@@ -281,9 +281,10 @@ impl<'a> QuadWork<'a> {
         pin2s
     }
 
-    /// Every grasp with pin 2 at `p2`: pin 3 positions (step 3), then the
-    /// heights (steps 4–6).
-    fn grasps_for_pin2(&self, p2: [i64; 2], out: &mut Vec<Grasp>, counts: &mut GraspCounts) {
+    /// The pin-position triples with pin 2 at `p2` (step 3 of §4.3.2): pin
+    /// 3 in the intersection of two shells, two pins never in one hole, the
+    /// triple fitting on the plate.
+    fn triples_for_pin2(&self, p2: [i64; 2]) -> Vec<[[i64; 2]; 3]> {
         let r = self.r;
         let mut pin3s: Vec<[i64; 2]> = Vec::new();
         match &self.ranges {
@@ -307,19 +308,45 @@ impl<'a> QuadWork<'a> {
                 );
             }
         }
-        for &p3 in &pin3s {
-            if p3 == [0, 0] || p3 == p2 {
-                continue;
-            }
-            let span = |a: usize| {
-                let v = [0, p2[a], p3[a]];
-                v.iter().max().expect("3") - v.iter().min().expect("3")
-            };
-            if span(0) > r || span(1) > r {
-                continue;
-            }
+        pin3s
+            .into_iter()
+            .filter(|&p3| {
+                let span = |a: usize| {
+                    let v = [0, p2[a], p3[a]];
+                    v.iter().max().expect("3") - v.iter().min().expect("3")
+                };
+                p3 != [0, 0] && p3 != p2 && span(0) <= r && span(1) <= r
+            })
+            .map(|p3| [[0, 0], p2, p3])
+            .collect()
+    }
+
+    /// Every grasp with pin 2 at `p2`: pin 3 positions (step 3), then the
+    /// heights (steps 4–6).
+    fn grasps_for_pin2(&self, p2: [i64; 2], out: &mut Vec<Grasp>, counts: &mut GraspCounts) {
+        for cells in self.triples_for_pin2(p2) {
             counts.candidates += 1;
-            heights_for_positions(self.q, self.params, self.tau, [[0, 0], p2, p3], out, counts);
+            heights_for_positions(self.q, self.params, self.tau, cells, out, counts);
+        }
+    }
+}
+
+/// Steps 2–3 of §4.3.2 for one quadruple: every pin-position triple that
+/// survives the pruning mode. Also the source of the pin triples of ICSU
+/// planning (§4.5), since the pruning does not depend on the pin heights.
+pub(crate) fn for_each_candidate(
+    part: &ConvexPolyhedron,
+    q: &Quadruple,
+    params: &GripperParams,
+    pruning: Pruning,
+    mut f: impl FnMut([[i64; 2]; 3]),
+) {
+    let Some(w) = QuadWork::new(part, q, params, pruning) else {
+        return;
+    };
+    for p2 in w.pin2_candidates() {
+        for cells in w.triples_for_pin2(p2) {
+            f(cells);
         }
     }
 }

@@ -5,6 +5,7 @@ pub mod bench_fixture;
 pub mod bench_grasp;
 pub mod bench_jamming;
 pub mod bench_load;
+pub mod bench_manipulate;
 pub mod bench_output;
 pub mod bench_robots;
 pub mod bench_simulate;
@@ -19,5 +20,3 @@ pub mod robots;
 pub mod schema;
 pub mod simulate;
 pub mod view;
-
-pub use crate::opts::parse_reals;
