@@ -2,28 +2,7 @@
 //! until it prints a typed report (issue 10); new code
 //! prints typed results through [`crate::out`].
 
-use ics_core::math::{Point3, Real};
-use serde_json::{json, Value};
-
-/// Round for output: 12 significant digits, so that the JSON is stable and
-/// readable; values are otherwise exact.
-pub fn num(x: Real) -> Value {
-    if !x.is_finite() {
-        return Value::Null;
-    }
-    if x == 0.0 {
-        return json!(0.0);
-    }
-    let digits = 12 - (x.abs().log10().floor() as i32) - 1;
-    let r = if (0..=17).contains(&digits) {
-        let p = 10f64.powi(digits);
-        (x * p).round() / p
-    } else {
-        x
-    };
-    json!(r)
-}
-
+use serde_json::Value;
 
 /// Pretty JSON with arrays of scalars kept on one line (vertices, cells,
 /// matrices stay readable).

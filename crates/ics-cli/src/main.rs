@@ -8,7 +8,6 @@
 mod cmd;
 mod error;
 mod json;
-mod legacy;
 mod opts;
 mod out;
 mod progress;
