@@ -7,7 +7,6 @@
 
 mod cmd;
 mod error;
-mod json;
 mod opts;
 mod out;
 mod progress;

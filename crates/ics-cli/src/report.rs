@@ -3,7 +3,6 @@
 //! and only a folder an earlier report wrote is ever replaced.
 
 use crate::out::OutDir;
-use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 /// One section of index.html.
@@ -38,10 +37,6 @@ impl Report {
     /// Read back a file written earlier in this run.
     pub fn read(&self, rel: &str) -> anyhow::Result<Vec<u8>> {
         self.dir.read(rel)
-    }
-    /// Write a hand-built JSON value (legacy; prefer [`Report::write_doc`]).
-    pub fn write_json(&self, rel: &str, v: &Value) -> anyhow::Result<()> {
-        self.write(rel, &(crate::json::pretty(v) + "\n"))
     }
     /// Write a typed result as the document `command` prints.
     pub fn write_doc<T: serde::Serialize>(
