@@ -1,5 +1,8 @@
 """Quick start: grasps of the 10-face part, one grasp's inescapable region,
-and a mesh built with numpy. Run: python examples/quickstart.py"""
+a mesh built with numpy, three disc robots and jamming under friction.
+Run: python examples/quickstart.py"""
+
+import json
 
 import numpy as np
 
@@ -18,4 +21,21 @@ v = np.array([[x, y, z] for x in (0, 3) for y in (0, 3) for z in (0, 2)], dtype=
 hull = [[0, 2, 6, 4], [1, 5, 7, 3], [0, 4, 5, 1], [2, 3, 7, 6], [0, 1, 3, 2], [4, 6, 7, 5]]
 box = ics.Part.from_arrays(v, hull, name="box")
 print(f"box: {ics.grasps(box, grid=5).counts.grasps} grasps")
+
+# Three disc robots (ch. 5-6): a cage, a plan, capture discs.
+cage = ics.robots.grasp("triangle", robot_radius=31)
+plan = ics.robots.plan("triangle", robot_radius=31, start=(0, 0, 0), goal=(300, 100, 1.2))
+discs = ics.robots.micad("triangle", robot_radius=31, edges=(0, 1, 2))
+print(f"triangle: δ* = {cage.delta_star:.3f}, plan of {plan.counts.steps} steps, capture discs of radius {discs.radius:.3f}")
+
+# Jamming under friction (ch. 7): the range of orientations where a push can jam.
+jam = ics.jamming("triangle", friction_angle=20)
+print(f"jamming range [{np.degrees(jam.theta_cw):.2f}°, {np.degrees(jam.theta_ccw):.2f}°] ({jam.method})")
+try:
+    ics.four_robots("triangle", friction_angle=29, grid=3)
+except ics.NoPlanError as e:  # no jam-free placement: the CLI's exit code 3
+    print(f"four robots: {e}")
+
+# to_json() is exactly what `ics robots plan ... --json` prints.
+assert json.loads(plan.to_json())["command"] == "robots plan"
 assert report.counts.grasps == len(report.grasps) > 0

@@ -49,6 +49,12 @@ pub fn parse_contact_case(bytes: &[u8], path: &str) -> Result<ContactCase, IoErr
     }
     let v: Value =
         serde_json::from_slice(bytes).map_err(|e| bad(path, format!("invalid JSON: {e}")))?;
+    contact_case_from_value(&v, path)
+}
+
+/// Validate a contact case already parsed as JSON (the Python module
+/// builds one from arrays); `path` names it in errors.
+pub fn contact_case_from_value(v: &Value, path: &str) -> Result<ContactCase, IoError> {
     let dim = match &v["dimension"] {
         Value::Null => 3,
         d => match d.as_u64() {

@@ -29,7 +29,7 @@ mod off;
 mod stl;
 pub mod synth;
 
-pub use cases::{load_contact_case, parse_contact_case, ContactCase};
+pub use cases::{contact_case_from_value, load_contact_case, parse_contact_case, ContactCase};
 pub use error::IoError;
 pub use json::{load_obstacles_file, parse_obstacles};
 

@@ -1,6 +1,6 @@
 //! The Python module `inescapable` (issue 13): PyO3 bindings over the same
 //! library crates as the `ics` CLI (ics-core, ics-io, ics-gripper,
-//! ics-fixture, ics-robots). The module adds no logic of its own beyond
+//! ics-fixture, ics-robots, ics-friction). The module adds no logic of its own beyond
 //! conversions: every result is a library type, exposed as a Python object
 //! whose attributes are the keys of its documented JSON (docs/json.md),
 //! with float arrays as numpy arrays, and whose `to_json()` writes what the
@@ -11,10 +11,12 @@
 
 mod errors;
 mod fixture;
+mod friction;
 mod gripper;
 mod mobility;
 mod part;
 mod record;
+mod report;
 mod robots;
 mod run;
 
@@ -28,10 +30,16 @@ fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
         m.remove("tol");
     }
     let plan = ics_robots::PlanOptions::default();
+    let nav = ics_robots::navigate::NavigateOptions::default();
     let v = serde_json::json!({
         "gripper": record::value_of(&ics_gripper::GripperParams::default())?,
         "fixture": fixture,
-        "robots_plan": {"safety": plan.safety, "clearance": plan.clearance},
+        "robots_plan": {"safety": plan.safety, "planner": plan.obstacle_planner.to_string()},
+        "robots_navigate": {
+            "epsilon": nav.epsilon,
+            "seed": nav.global.seed,
+            "max_samples": nav.global.max_samples,
+        },
         "pruning": ics_core::Pruning::default().to_string(),
     });
     record::to_plain(py, &v)
@@ -42,6 +50,7 @@ fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
 fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("IcsError", py.get_type::<errors::IcsError>())?;
+    m.add("NoPlanError", py.get_type::<errors::NoPlanError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SCHEMA_VERSION", ics_core::output::SCHEMA_VERSION)?;
     m.add("DEFAULTS", defaults(py)?)?;
@@ -51,5 +60,6 @@ fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     gripper::register(m)?;
     fixture::register(m)?;
     robots::register(m)?;
+    friction::register(m)?;
     Ok(())
 }

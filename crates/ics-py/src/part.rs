@@ -6,10 +6,11 @@ use crate::errors::bad_input;
 use crate::record::Lazy;
 use ics_core::geometry::{merge_coplanar_faces, ConvexPolygon, ConvexPolyhedron};
 use ics_core::math::{Point2, Point3};
-use ics_core::report::PartReport;
+use ics_core::report::{PartReport, PartShow};
 use ics_core::Tolerances;
 use pyo3::prelude::*;
 use pyo3::types::PyString;
+use serde::Serialize;
 use serde_json::Value;
 use std::sync::Arc;
 
@@ -197,13 +198,16 @@ impl Part {
         let s = solid_from_arrays(name, vertices, faces)?;
         Ok(Part::new(name.to_string(), Shape::Solid(Arc::new(s))))
     }
-    /// The part as `ics part show --json` describes it: the `part` object
-    /// of every result, pretty-printed.
+    /// Exactly what `ics part show PART --json` prints: `{"schema_version",
+    /// "command": "part show", "part": {...}}` (the `part` object of every
+    /// result).
     fn to_json(&self) -> PyResult<String> {
-        let mut s = ics_core::output::to_string_pretty(&self.report)
-            .map_err(|e| crate::errors::internal(e.to_string()))?;
-        s.push('\n');
-        Ok(s)
+        crate::record::document(
+            "part show",
+            &PartShow {
+                part: self.report.clone(),
+            },
+        )
     }
     /// The largest distance between two vertices.
     fn diameter(&self) -> f64 {
@@ -313,22 +317,67 @@ pub fn polygon_arg(arg: &Bound<'_, PyAny>) -> PyResult<(String, Arc<ConvexPolygo
     Ok((name.to_string(), Arc::new(p), report))
 }
 
-/// `[{name, kind, description}]` of the built-in parts (`ics part list`).
+/// One built-in part of `ics part list --json`.
+#[derive(Clone, Serialize)]
+struct BuiltinEntry {
+    name: &'static str,
+    kind: &'static str,
+    description: &'static str,
+}
+
+/// The document of `ics part list --json` (the CLI's `PartList`).
+#[derive(Clone, Serialize)]
+struct PartListDoc {
+    parts: Vec<BuiltinEntry>,
+}
+
+crate::typed_report!(
+    PartList,
+    "PartList",
+    PartListDoc,
+    "The built-in parts (`ics part list --json`): `parts`, a list of records `name`, `kind`, \
+     `description`; iterating gives the records."
+);
+
+#[pymethods]
+impl PartList {
+    fn __len__(&self) -> usize {
+        self.report.parts.len()
+    }
+    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let items = self.getattr_parts(py)?;
+        Ok(items.bind(py).try_iter()?.into_any())
+    }
+    fn __getitem__(&self, py: Python<'_>, i: isize) -> PyResult<Py<PyAny>> {
+        Ok(self.getattr_parts(py)?.bind(py).get_item(i)?.unbind())
+    }
+}
+
+impl PartList {
+    fn getattr_parts(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        crate::record::attr(py, self.value()?, "parts", "PartList")
+    }
+}
+
+/// The built-in parts (`ics part list`): iterate for records `name`,
+/// `kind`, `description`; `to_json()` is the CLI's document.
 #[pyfunction]
-fn builtins(py: Python<'_>) -> PyResult<Vec<Py<PyAny>>> {
-    ics_io::library::BUILTINS
+fn builtins() -> PartList {
+    let parts = ics_io::library::BUILTINS
         .iter()
-        .map(|b| {
-            let v =
-                serde_json::json!({"name": b.name, "kind": b.kind, "description": b.description});
-            crate::record::to_py(py, &v)
+        .map(|b| BuiltinEntry {
+            name: b.name,
+            kind: b.kind,
+            description: b.description,
         })
-        .collect()
+        .collect();
+    PartList::new("part list", PartListDoc { parts })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Part>()?;
     m.add_class::<Polygon>()?;
+    m.add_class::<PartList>()?;
     m.add_function(wrap_pyfunction!(builtins, m)?)?;
     Ok(())
 }

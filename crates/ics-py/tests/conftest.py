@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import pathlib
 import subprocess
 
@@ -75,3 +76,15 @@ def assert_close(a, b, rel=1e-9, path="$"):
         assert abs(a - b) <= rel * max(1.0, abs(a), abs(b)), f"{path}: {a} != {b}"
     else:
         assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+def without_seconds_line(text):
+    """A pretty document without its top-level `seconds` line (wall time)."""
+    return re.sub(r'\n  "seconds": [^\n]*\n', "\n", text)
+
+
+def assert_same_document(mine, out):
+    """`to_json()` is byte for byte what the CLI printed, but for `seconds`."""
+    assert mine.endswith("}\n") and out.endswith("}\n")
+    assert without_seconds_line(mine) == without_seconds_line(out)
+    assert drop_seconds(json.loads(mine)) == drop_seconds(json.loads(out))

@@ -96,16 +96,52 @@ def test_defaults_are_the_library_defaults_and_the_stubs_say_so():
     assert {k: v for k, v in s.fixture.to_dict().items() if k != "type"} == {**fixture, "grid": 2, "heights": 1}
     s.close()
     d = stub_defaults(PKG / "robots.pyi", "plan")
-    assert {k: d[k] for k in ("safety", "clearance")} == ics.DEFAULTS["robots_plan"]
+    assert {k: d[k] for k in ics.DEFAULTS["robots_plan"]} == ics.DEFAULTS["robots_plan"]
+    d = stub_defaults(PKG / "robots.pyi", "navigate")
+    assert {k: d[k] for k in ics.DEFAULTS["robots_navigate"]} == ics.DEFAULTS["robots_navigate"]
+
+
+def stubbed_names(path):
+    names = set()
+    for n in ast.parse(path.read_text()).body:
+        if hasattr(n, "name"):
+            names.add(n.name)
+        for a in getattr(n, "names", []):
+            names.add(a.asname or a.name)
+    return names
 
 
 def test_package_ships_stubs_and_marker():
     assert (PKG / "py.typed").exists()
     assert (PKG / "__init__.pyi").exists() and (PKG / "robots.pyi").exists()
-    stubbed = {n.name for n in ast.parse((PKG / "__init__.pyi").read_text()).body if hasattr(n, "name")}
+    stubbed = stubbed_names(PKG / "__init__.pyi")
     for name in ics.__all__:
         if not name.startswith("__") and name != "robots":
             assert name in stubbed or name in ("DEFAULTS", "SCHEMA_VERSION"), name
+    stubbed = stubbed_names(PKG / "robots.pyi")
+    for name in ics.robots.__all__:
+        assert name in stubbed, name
+
+
+def test_stubs_list_the_real_keyword_arguments():
+    """Every stubbed function's parameters are those of the native function."""
+    import inspect
+
+    for path, mod in ((PKG / "__init__.pyi", ics), (PKG / "robots.pyi", ics.robots)):
+        for node in ast.parse(path.read_text()).body:
+            if isinstance(node, ast.FunctionDef):
+                a = node.args
+                stub = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
+                real = list(inspect.signature(getattr(mod, node.name)).parameters)
+                assert stub == real, (node.name, stub, real)
+
+
+def test_typed_results_print_what_their_command_prints():
+    # Each typed result class names its command; to_json() starts with it.
+    r = ics.robots.grasp("triangle", robot_radius=31)
+    head = r.to_json().splitlines()[:3]
+    assert head == ["{", f'  "schema_version": {ics.SCHEMA_VERSION},', '  "command": "robots grasp",']
+    assert r.schema_version == ics.SCHEMA_VERSION
 
 
 def test_quickstart_runs():

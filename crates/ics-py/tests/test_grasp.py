@@ -1,23 +1,18 @@
 """grasps(): results equal `ics grasp --json`; Grasp attributes; ICS."""
 
 import json
-import re
 
 import numpy as np
 import pytest
 
 import inescapable as ics
-from conftest import drop_seconds
+from conftest import drop_seconds, without_seconds_line
 
 CASES = [
     ("tetrahedron", ["--grid", "4", "--heights", "6"], dict(grid=4, heights=6)),
     ("decahedron", ["--grid", "5", "--heights", "8", "--pruning", "shells"], dict(grid=5, heights=8, pruning="shells")),
     ("cube", ["--grid", "4", "--heights", "5", "--pin-radius", "0.2"], dict(grid=4, heights=5, pin_radius=0.2)),
 ]
-
-
-def without_seconds_line(text):
-    return re.sub(r'\n  "seconds": [^\n]*\n', "\n", text)
 
 
 @pytest.mark.parametrize("name,args,kw", CASES)

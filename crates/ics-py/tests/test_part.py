@@ -6,24 +6,33 @@ import numpy as np
 import pytest
 
 import inescapable as ics
-from conftest import assert_close, cli_error, drop_seconds
+from conftest import ROOT, assert_close, cli_error, drop_seconds
 
 
 @pytest.mark.parametrize("name", ["tetrahedron", "decahedron", "cube", "triangle", "pentagon"])
-def test_part_json_is_ics_part_show(cli_json, name):
+def test_part_json_is_ics_part_show(cli, name):
     p = ics.Part.builtin(name)
-    mine, out = json.loads(p.to_json()), cli_json("part", "show", name)
-    # `ics part show` still writes with the legacy writer, which leaves
-    # numbers below 1e-5 unrounded; the values agree to 12 digits.
-    assert mine.keys() == out.keys() and mine["faces"] == out["faces"] and mine["name"] == out["name"]
-    for key in ("vertices", "normals"):
-        np.testing.assert_allclose(np.array(mine[key]), np.array(out[key]), rtol=1e-11, atol=1e-12)
+    assert p.to_json() == cli("part", "show", name, "--json").stdout
     assert p.kind == ("polygon" if name in ("triangle", "pentagon") else "polyhedron")
     assert isinstance(p, ics.Polygon) == (p.kind == "polygon")
+    # Attributes hold the exact values; to_json() rounds to 12 digits.
+    assert_close(json.loads(p.to_json())["part"], p.to_dict(), rel=1e-11)
 
 
-def test_builtins_list(cli_json):
-    assert [b.to_dict() for b in ics.builtins()] == cli_json("part", "list")
+def test_part_json_of_files_is_ics_part_show(cli):
+    for path in sorted((ROOT / "data" / "parts").glob("*")):
+        if path.name in ("obstacles.json", "slalom.json"):
+            continue
+        assert ics.Part.load(path).to_json() == cli("part", "show", path, "--json").stdout, path
+
+
+def test_builtins_list(cli):
+    out = cli("part", "list", "--json").stdout
+    b = ics.builtins()
+    assert b.to_json() == out
+    assert [x.to_dict() for x in b] == json.loads(out)["parts"]
+    assert len(b) == len(b.parts) and b[0].name == b.parts[0].name
+    assert all(ics.Part.builtin(x.name).kind == x.kind for x in b)
 
 
 def test_numpy_round_trip():

@@ -18,6 +18,10 @@ Progress = Callable[[int, int], Any]
 class IcsError(Exception):
     """A failure that is not bad input (bad input raises ValueError)."""
 
+class NoPlanError(IcsError):
+    """Valid input, but the planner found nothing (the CLI's exit code 3)."""
+    report: Optional[Any]
+
 class _Mesh(Protocol):
     vertices: Any
     faces: Any
@@ -37,6 +41,12 @@ class _Result:
     def __getattr__(self, name: str) -> Any: ...
     def keys(self) -> list[str]: ...
     def to_dict(self) -> dict[str, Any]: ...
+
+class _Document(_Result):
+    """A typed result of the library; `to_json()` is exactly what `ics COMMAND --json` prints."""
+    command: str
+    schema_version: int
+    def to_json(self) -> str: ...
 
 class Part(_Result):
     name: str
@@ -62,7 +72,13 @@ class Polygon(Part):
     @staticmethod
     def builtin(name: str) -> "Polygon": ...
 
-def builtins() -> list[Record]: ...
+class PartList(_Document):
+    parts: list[Record]
+    def __len__(self) -> int: ...
+    def __iter__(self) -> Iterator[Record]: ...
+    def __getitem__(self, i: int) -> Record: ...
+
+def builtins() -> PartList: ...
 
 class GraspIcs(_Result):
     delta0: float
@@ -215,8 +231,159 @@ def count_fixtures(
     progress: Optional[Progress] = None,
 ) -> Record: ...
 
+class MobilityReport(_Document):
+    file: str
+    dimension: int
+    contacts: int
+    mobility: str
+    weights: npt.NDArray[np.float64]
+    curvature: npt.NDArray[np.float64]
+    immobility_margin: float
+    stable: bool
+    escape_twist: npt.NDArray[np.float64]
+    order: str
+    reason: str
+
 def mobility(
-    contacts: npt.ArrayLike,
-    normals: npt.ArrayLike,
+    contacts: Union[str, PathLike[str], npt.ArrayLike],
+    normals: Optional[npt.ArrayLike] = None,
     radii: Union[None, float, Sequence[float], npt.ArrayLike] = None,
-) -> Record: ...
+) -> MobilityReport: ...
+
+class RobotsGraspReport(_Document):
+    part: Record
+    robots: Record
+    edges: list[int]
+    immobilizing: npt.NDArray[np.float64]
+    equilibrium_weights: npt.NDArray[np.float64]
+    concurrency_point: npt.NDArray[np.float64]
+    pose: Record
+    direction: npt.NDArray[np.float64]
+    delta_star: float
+    critical: Record
+    theta_range: npt.NDArray[np.float64]
+    capture_delta: float
+    capture_triangle: npt.NDArray[np.float64]
+    capture_gamma: float
+    execution: Record
+    counts: Record
+    seconds: float
+
+class RobotsPlanReport(_Document):
+    part: Record
+    robots: Record
+    edges: list[int]
+    start: Record
+    robots_start: npt.NDArray[np.float64]
+    roles: list[Record]
+    path: list[Record]
+    steps: list[Record]
+    final_pose: Record
+    robots_final: npt.NDArray[np.float64]
+    counts: Record
+    seconds: float
+
+class MicadReport(_Document):
+    part: Record
+    robots: Record
+    edges: list[int]
+    radius: float
+    case: str
+    immobilizing: npt.NDArray[np.float64]
+    centers: npt.NDArray[np.float64]
+    concurrency_point: npt.NDArray[np.float64]
+    capture_distances: npt.NDArray[np.float64]
+    lemma5_root: bool
+    triples: list[Record]
+    counts: Record
+    seconds: float
+
+class NavigationReport(_Document):
+    part: Record
+    robots: Record
+    micad: Record
+    grown_by: float
+    path: list[Record]
+    robots_start: npt.NDArray[np.float64]
+    steps: list[Record]
+    final_pose: Record
+    robots_final: npt.NDArray[np.float64]
+    counts: Record
+    seconds: float
+
+class JammingReport(_Document):
+    part: Record
+    friction: Record
+    edges: list[int]
+    robots: npt.NDArray[np.float64]
+    direction: float
+    theta_cw: float
+    theta_ccw: float
+    method: str
+    ics_range: Optional[npt.NDArray[np.float64]]
+    saturated: Record
+    cone_edges: list[Optional[str]]
+    rule_bounds: npt.NDArray[np.float64]
+    rule: Record
+    bracket: Optional[Record]
+    sweep_parameter: Optional[str]
+    sweep: list[Record]
+    counts: Record
+    seconds: float
+
+class FourRobotReport(_Document):
+    part: Record
+    friction: Record
+    edges: list[int]
+    robots: npt.NDArray[np.float64]
+    direction: float
+    foot_fraction: float
+    check: Optional[Record]
+    search: Record
+    plan: Optional[Record]
+    counts: Record
+    seconds: float
+
+Edges = Tuple[int, int, int]
+
+def jamming(
+    polygon: PolygonLike,
+    *,
+    friction_angle: float,
+    edges: Edges = (0, 1, 2),
+    direction: Optional[float] = None,
+    robot_radius: float = 0.0,
+    force_ratio: Optional[float] = None,
+    polygon_sides: Optional[int] = None,
+) -> JammingReport:
+    """`ics jamming POLYGON --friction-angle DEG ...`; angles given in degrees."""
+
+def jamming_sweep(
+    polygon: PolygonLike,
+    parameter: str,
+    *,
+    friction_angle: float,
+    edges: Edges = (0, 1, 2),
+    direction: Optional[float] = None,
+    robot_radius: float = 0.0,
+    force_ratio: Optional[float] = None,
+    polygon_sides: Optional[int] = None,
+    from_: Optional[float] = None,
+    to: Optional[float] = None,
+    steps: int = 200,
+) -> JammingReport:
+    """`ics jamming ... --sweep PARAMETER --from A --to B --steps N`."""
+
+def four_robots(
+    polygon: PolygonLike,
+    *,
+    friction_angle: float,
+    edges: Edges = (0, 1, 2),
+    direction: Optional[float] = None,
+    robot_radius: float = 0.0,
+    pushers: Optional[Tuple[float, float]] = None,
+    grid: int = 8,
+    start_fraction: float = 1.0,
+    pose: Tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> FourRobotReport:
+    """`ics jamming four-robots ...`; raises NoPlanError (with `.report`) when no placement is jam-free."""
