@@ -6,11 +6,16 @@ collecting the grasps, GIL released) and the Python call `inescapable.grasps`
 (the same enumeration on a worker thread, plus a `Grasp` object per grasp and
 the report), on the 10-face part at K = 7 with the default gripper.
 
-    python crates/ics-py/bench/bench_grasps.py [--repeat N] [--part NAME] [--grid K]
+    python crates/ics-py/bench/bench_grasps.py [--repeat N] [--part NAME] [--grid K] [--cli PATH]
+
+With `--cli PATH` (the `ics` binary) it also compares, end to end and
+interleaved, `ics grasp PART --grid K --json` (a process: start-up, the
+enumeration, the JSON on a pipe) with `grasps(...).to_json()` in this process.
 """
 
 import argparse
 import statistics
+import subprocess
 import sys
 import time
 
@@ -62,11 +67,33 @@ def summary(pairs):
     }, (med(rw), med(pw), med(rc), med(pc))
 
 
+def measure_cli(cli, part_name, grid, repeat):
+    """Interleaved wall seconds (CLI process, Python call with to_json())."""
+    part = ics.Part.builtin(part_name)
+    args = [cli, "grasp", part_name, "--grid", str(grid), "--json", "--quiet"]
+
+    def run_cli():
+        return subprocess.run(args, stdout=subprocess.PIPE, check=True).stdout
+
+    def run_python():
+        return ics.grasps(part, grid=grid).to_json()
+
+    for _ in range(3):  # warm up (page cache, allocator)
+        run_cli(), run_python()
+    pairs = []
+    for _ in range(repeat):
+        _, cw, _ = timed(run_cli)
+        _, pw, _ = timed(run_python)
+        pairs.append((cw, pw))
+    return pairs
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=200)
     ap.add_argument("--part", default="decahedron")
     ap.add_argument("--grid", type=int, default=7)
+    ap.add_argument("--cli", help="the ics binary: also compare with `ics grasp ... --json` end to end")
     a = ap.parse_args(argv)
     part = ics.Part.builtin(a.part)
     result = None
@@ -80,6 +107,13 @@ def main(argv=None):
         for k, v in over.items():
             print(f"  overhead ({k}): {100 * v:+.2f} %")
         result = result or over
+    if a.cli:
+        pairs = measure_cli(a.cli, a.part, a.grid, a.repeat)
+        cw, pw = (list(x) for x in zip(*pairs))
+        med = statistics.median
+        print(f"{a.part}, K = {a.grid}, {a.repeat} interleaved repetitions: `ics grasp --json` vs grasps(...).to_json()")
+        print(f"  median wall ms: CLI {1e3 * med(cw):.3f}, Python {1e3 * med(pw):.3f}")
+        print(f"  Python / CLI (median pair ratio): {med([p / c for c, p in zip(cw, pw)]):.3f}")
     return result
 
 

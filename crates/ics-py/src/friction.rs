@@ -109,6 +109,7 @@ fn run_range(
     force_ratio: Option<Real>,
     polygon_sides: Option<usize>,
     sweep: Option<(SweepParameter, Option<Real>, Option<Real>, usize)>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyJammingReport> {
     let (name, mut s) = setting(polygon, friction_angle, edges, direction, robot_radius)?;
     if let Some(f) = force_ratio {
@@ -156,19 +157,34 @@ fn run_range(
         }
     };
     let (st, name) = (&s, &name);
-    let report = run_long(py, None, move |_| -> Result<JammingReport, FrictionError> {
-        let t0 = Instant::now();
-        let problem = JammingProblem::new(st)?;
-        let range = problem.range()?;
-        let mut report = JammingReport::new(name, st, range);
-        if let Some((p, v)) = &values {
-            report.sweep = sweep::sweep(st, *p, v)?;
-            report.sweep_parameter = Some(*p);
-            report.counts.sweep_rows = report.sweep.len();
-        }
-        report.seconds = t0.elapsed().as_secs_f64();
-        Ok(report)
-    })?
+    let report = run_long(
+        py,
+        progress,
+        move |ctl| -> Result<JammingReport, FrictionError> {
+            let t0 = Instant::now();
+            let problem = JammingProblem::new(st)?;
+            let range = problem.range()?;
+            let mut report = JammingReport::new(name, st, range);
+            if let Some((p, v)) = &values {
+                // Row by row (the rows are independent: `sweep::sweep` of one
+                // value each), for progress and Ctrl-C between rows.
+                let n = v.len() as u64;
+                for (i, x) in v.iter().enumerate() {
+                    if ctl.cancelled() {
+                        break;
+                    }
+                    report
+                        .sweep
+                        .extend(sweep::sweep(st, *p, std::slice::from_ref(x))?);
+                    ctl.set(i as u64 + 1, n);
+                }
+                report.sweep_parameter = Some(*p);
+                report.counts.sweep_rows = report.sweep.len();
+            }
+            report.seconds = t0.elapsed().as_secs_f64();
+            Ok(report)
+        },
+    )?
     .map_err(user)?;
     Ok(PyJammingReport::new("jamming", report))
 }
@@ -208,6 +224,7 @@ fn jamming(
         force_ratio,
         polygon_sides,
         None,
+        None,
     )
 }
 
@@ -215,7 +232,8 @@ fn jamming(
 /// `"direction"`, degrees, default ±30° around the push direction;
 /// `"radius"`, default 0 to 0.2 × the polygon's diameter; `"force-ratio"`,
 /// default 0.25 to 20) in `steps` values from `from_` to `to`, as `ics
-/// jamming --sweep` does; the rows are the report's `sweep`.
+/// jamming --sweep` does; the rows are the report's `sweep`. `progress(done,
+/// total)` counts rows; Ctrl-C stops between rows.
 #[pyfunction]
 #[pyo3(signature = (
     polygon, parameter, *, friction_angle,
@@ -227,6 +245,7 @@ fn jamming(
     from_ = None,
     to = None,
     steps = 200,
+    progress = None,
 ))]
 #[allow(clippy::too_many_arguments)]
 fn jamming_sweep(
@@ -242,6 +261,7 @@ fn jamming_sweep(
     from_: Option<Real>,
     to: Option<Real>,
     steps: usize,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyJammingReport> {
     let p =
         SweepParameter::from_str(parameter).map_err(|e| bad_input(format!("parameter: {e}")))?;
@@ -255,6 +275,7 @@ fn jamming_sweep(
         force_ratio,
         polygon_sides,
         Some((p, from_, to, steps)),
+        progress,
     )
 }
 

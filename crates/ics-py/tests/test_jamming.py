@@ -160,3 +160,19 @@ def test_four_robots_bad_input(cli, args, call):
 def test_unknown_sweep_parameter():
     with pytest.raises(ValueError, match="unknown sweep 'angle'"):
         ics.jamming_sweep("triangle", "angle", friction_angle=10.0)
+
+
+def test_sweep_progress_counts_rows_and_an_exception_stops_it():
+    calls = []
+    r = ics.jamming_sweep(TRIANGLE, "radius", friction_angle=15.0, steps=50, progress=lambda d, t: calls.append((d, t)))
+    assert calls and calls[-1] == (50, 50) and len(r.sweep) == 50
+    assert all(d1 <= d2 for (d1, _), (d2, _) in zip(calls, calls[1:]))
+
+    class Stop(Exception):
+        pass
+
+    def stop(done, total):
+        raise Stop(f"{done}/{total}")
+
+    with pytest.raises(Stop):
+        ics.jamming_sweep(TRIANGLE, "force-ratio", friction_angle=15.0, steps=2000, progress=stop)

@@ -371,8 +371,9 @@ def jamming_sweep(
     from_: Optional[float] = None,
     to: Optional[float] = None,
     steps: int = 200,
+    progress: Optional[Progress] = None,
 ) -> JammingReport:
-    """`ics jamming ... --sweep PARAMETER --from A --to B --steps N`."""
+    """`ics jamming ... --sweep PARAMETER --from A --to B --steps N`; `progress(done, total)` counts rows."""
 
 def four_robots(
     polygon: PolygonLike,
