@@ -14,6 +14,7 @@ enumeration, the JSON on a pipe) with `grasps(...).to_json()` in this process.
 """
 
 import argparse
+import resource
 import statistics
 import subprocess
 import sys
@@ -75,6 +76,10 @@ def measure_cli(cli, part_name, grid, repeat):
     def run_cli():
         return subprocess.run(args, stdout=subprocess.PIPE, check=True).stdout
 
+    def children_cpu():
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
     def run_python():
         return ics.grasps(part, grid=grid).to_json()
 
@@ -82,9 +87,11 @@ def measure_cli(cli, part_name, grid, repeat):
         run_cli(), run_python()
     pairs = []
     for _ in range(repeat):
+        c0 = children_cpu()
         _, cw, _ = timed(run_cli)
-        _, pw, _ = timed(run_python)
-        pairs.append((cw, pw))
+        cc = children_cpu() - c0
+        _, pw, pc = timed(run_python)
+        pairs.append((cw, pw, cc, pc))
     return pairs
 
 
@@ -109,11 +116,13 @@ def main(argv=None):
         result = result or over
     if a.cli:
         pairs = measure_cli(a.cli, a.part, a.grid, a.repeat)
-        cw, pw = (list(x) for x in zip(*pairs))
+        cw, pw, cc, pc = (list(x) for x in zip(*pairs))
         med = statistics.median
         print(f"{a.part}, K = {a.grid}, {a.repeat} interleaved repetitions: `ics grasp --json` vs grasps(...).to_json()")
         print(f"  median wall ms: CLI {1e3 * med(cw):.3f}, Python {1e3 * med(pw):.3f}")
-        print(f"  Python / CLI (median pair ratio): {med([p / c for c, p in zip(cw, pw)]):.3f}")
+        print(f"  median CPU ms:  CLI {1e3 * med(cc):.3f}, Python {1e3 * med(pc):.3f}")
+        print(f"  Python / CLI, wall (median pair ratio): {med([p / c for c, p in zip(cw, pw)]):.3f}")
+        print(f"  Python / CLI, CPU (median pair ratio): {med([p / c for c, p in zip(cc, pc)]):.3f}")
     return result
 
 

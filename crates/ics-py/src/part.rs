@@ -317,18 +317,24 @@ pub fn polygon_arg(arg: &Bound<'_, PyAny>) -> PyResult<(String, Arc<ConvexPolygo
     Ok((name.to_string(), Arc::new(p), report))
 }
 
-/// One built-in part of `ics part list --json`.
+/// One built-in part of `ics part list --json` (the CLI's `BuiltinEntry`,
+/// which lives in ics-cli; the test `test_builtins_list` holds the two
+/// byte-identical).
 #[derive(Clone, Serialize)]
-struct BuiltinEntry {
-    name: &'static str,
-    kind: &'static str,
-    description: &'static str,
+pub struct BuiltinEntry {
+    /// Its name.
+    pub name: &'static str,
+    /// `polyhedron` or `polygon`.
+    pub kind: &'static str,
+    /// One line about it.
+    pub description: &'static str,
 }
 
 /// The document of `ics part list --json` (the CLI's `PartList`).
 #[derive(Clone, Serialize)]
-struct PartListDoc {
-    parts: Vec<BuiltinEntry>,
+pub struct PartListDoc {
+    /// The built-in parts.
+    pub parts: Vec<BuiltinEntry>,
 }
 
 crate::typed_report!(
