@@ -11,9 +11,8 @@ use crate::errors::{bad_input, internal, no_plan};
 use crate::part::polygon_arg;
 use crate::run::run_long;
 use ics_core::math::{Pose2, Real};
-use ics_core::report::PartReport;
-use ics_friction::four::{self, FourRobotSetting};
-use ics_friction::report::{FourRobotCounts, FourRobotReport, FrictionParams, JammingReport};
+use ics_friction::four;
+use ics_friction::report::{FourRobotReport, JammingReport};
 use ics_friction::sweep::{self, SweepParameter};
 use ics_friction::{FrictionError, JammingProblem, JammingSetting, Parameter};
 use pyo3::prelude::*;
@@ -329,14 +328,9 @@ fn four_robots(
         return Err(bad_input("pose: expected finite x, y, θ"));
     }
     let pose = Pose2::new(pose.0, pose.1, pose.2);
-    let given = pushers.map(|(a, b)| FourRobotSetting {
-        base: s.clone(),
-        pushers: [a, b],
-        start_fraction,
-    });
-    if let Some(g) = &given {
+    if let Some((t1, t2)) = pushers {
+        // Validated before anything is computed, as the CLI does.
         let tc = four::foot_fraction(&s);
-        let [t1, t2] = g.pushers;
         if !(t1 > 0.0 && t1 < tc && tc < t2 && t2 < 1.0) {
             return Err(bad_input(format!(
                 "pushers: need 0 < t1 < {tc:.6} < t2 < 1 (fractions of edge {}, {tc:.6} being the grasp's foot), got {t1},{t2}",
@@ -344,48 +338,17 @@ fn four_robots(
             )));
         }
     }
-    let (st, name, given) = (&s, &name, &given);
-    let report = run_long(
-        py,
-        None,
-        move |_| -> Result<FourRobotReport, FrictionError> {
-            let t0 = Instant::now();
-            let check = given.as_ref().map(four::check).transpose()?;
-            let search = four::search(st, grid, start_fraction)?;
-            let chosen = match (&check, given) {
-                (Some(c), Some(g)) if c.jam_free => Some((g.clone(), c.clone())),
-                (Some(_), Some(_)) => None,
-                _ => search.best.map(|i| {
-                    let c = search.placements[i].clone();
-                    (
-                        FourRobotSetting {
-                            base: st.clone(),
-                            pushers: c.pushers,
-                            start_fraction,
-                        },
-                        c,
-                    )
-                }),
-            };
-            let plan = chosen.as_ref().map(|(g, c)| four::plan(g, c, pose));
-            Ok(FourRobotReport {
-                part: PartReport::polygon(name, &st.polygon),
-                friction: FrictionParams::of(st),
-                edges: st.edges,
-                robots: st.robots.map(|p| [p.x, p.y]),
-                direction: st.direction,
-                foot_fraction: four::foot_fraction(st),
-                counts: FourRobotCounts {
-                    placements: search.placements.len(),
-                    jam_free: search.jam_free.len(),
-                },
-                seconds: t0.elapsed().as_secs_f64(),
-                check,
-                search,
-                plan,
-            })
-        },
-    )?
+    let (st, name) = (&s, &name);
+    let report = run_long(py, None, move |_| {
+        FourRobotReport::compute(
+            name,
+            st,
+            pushers.map(|(a, b)| [a, b]),
+            grid,
+            start_fraction,
+            pose,
+        )
+    })?
     .map_err(user)?;
     if report.plan.is_none() {
         let deg = |x: Real| format!("{:.3}°", x.to_degrees());

@@ -16,16 +16,14 @@ use crate::part::{points, polygon_arg};
 use crate::run::run_long;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{unit2, Point2, Pose2, Real};
-use ics_core::report::PartReport;
 use ics_core::Tolerances;
 use ics_robots::cage::analyze_local;
 use ics_robots::clearance::ObstacleSet;
 use ics_robots::follow::{follow, FollowOptions, PosePath};
-use ics_robots::micad::{all_micads, best_micad, micad};
+use ics_robots::micad::{best_micad, micad};
 use ics_robots::navigate::{navigate, NavigateOptions};
 use ics_robots::report::{
-    polygon_radius, GraspReport, MicadCounts, MicadReport, MicadSummary, NavigationReport,
-    PathFile, PlanReport, RobotsParams, TripleSummary,
+    polygon_radius, GraspReport, MicadReport, NavigationReport, PathFile, PlanReport,
 };
 use ics_robots::{ObstaclePlanner, PlanOptions};
 use pyo3::prelude::*;
@@ -253,47 +251,10 @@ fn robots_micad(
     edges: Option<(usize, usize, usize)>,
 ) -> PyResult<PyMicadReport> {
     let (name, poly, r) = polygon_and_radius(polygon, robot_radius)?;
-    let p = &*poly;
-    let t0 = Instant::now();
-    let (m, triples) = match edges.map(edges_arg) {
-        Some(e) => (
-            py.detach(|| micad(p, r, e))
-                .map_err(|e| robots_error(py, e))?,
-            None,
-        ),
-        None => {
-            let all = py.detach(|| all_micads(p, r));
-            let Some(best) = all.iter().find_map(|t| t.micad.as_ref().ok()).cloned() else {
-                return Err(crate::errors::no_plan(
-                    py,
-                    format!("no edge triple of {name} has capture discs for robots of radius {r}"),
-                    None,
-                ));
-            };
-            (best, Some(all))
-        }
-    };
-    let seconds = t0.elapsed().as_secs_f64();
-    let counts = match &triples {
-        Some(t) => MicadCounts {
-            triples: t.len(),
-            with_discs: t.iter().filter(|x| x.micad.is_ok()).count(),
-        },
-        None => MicadCounts {
-            triples: 1,
-            with_discs: 1,
-        },
-    };
-    let report = MicadReport {
-        part: PartReport::polygon(&name, p),
-        robots: RobotsParams { robot_radius: r },
-        micad: MicadSummary::of(&m),
-        triples: triples
-            .as_ref()
-            .map(|t| t.iter().map(TripleSummary::of).collect()),
-        counts,
-        seconds,
-    };
+    let (p, n) = (&*poly, &name);
+    let (report, _) = py
+        .detach(|| MicadReport::compute(n, p, r, edges.map(edges_arg)))
+        .map_err(|e| robots_error(py, e))?;
     Ok(PyMicadReport::new("robots micad", report))
 }
 
