@@ -176,3 +176,11 @@ def test_sweep_progress_counts_rows_and_an_exception_stops_it():
 
     with pytest.raises(Stop):
         ics.jamming_sweep(TRIANGLE, "force-ratio", friction_angle=15.0, steps=2000, progress=stop)
+
+
+def test_keyword_defaults_are_the_cli_defaults(cli):
+    # steps=200 (sweep), grid=8, start_fraction=1, pose=(0, 0, 0) (four robots), edges=(0, 1, 2).
+    out = cli("jamming", TRIANGLE, "--friction-angle", "15", "--sweep", "direction", "--json").stdout
+    assert_same_document(ics.jamming_sweep(TRIANGLE, "direction", friction_angle=15.0).to_json(), out)
+    out = cli("jamming", "four-robots", TRIANGLE, "--friction-angle", "10", "--json").stdout
+    assert_same_document(ics.four_robots(TRIANGLE, friction_angle=10.0).to_json(), out)
