@@ -27,6 +27,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
             schema_for!(Document<'static, ics_gripper::GraspReport>),
         ),
         (
+            "manipulate",
+            schema_for!(Document<'static, ics_gripper::ManipulationReport>),
+        ),
+        (
             "robots-grasp",
             schema_for!(Document<'static, ics_robots::report::GraspReport>),
         ),
@@ -53,6 +57,10 @@ pub fn all() -> Vec<(&'static str, Schema)> {
         (
             "jamming-four-robots",
             schema_for!(Document<'static, ics_friction::report::FourRobotReport>),
+        ),
+        (
+            "simulate",
+            schema_for!(Document<'static, ics_sim::SimReport>),
         ),
     ];
     for (name, s) in v.iter_mut() {
