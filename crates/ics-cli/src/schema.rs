@@ -16,7 +16,7 @@ pub fn all() -> Vec<(&'static str, Schema)> {
         ),
         (
             "part-list",
-            schema_for!(Document<'static, crate::cmd::part::PartList>),
+            schema_for!(Document<'static, ics_io::library::PartList>),
         ),
         (
             "mobility",

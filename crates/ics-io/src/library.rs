@@ -22,8 +22,8 @@
 use crate::Part;
 use ics_core::shapes;
 
-/// A built-in part's name and description.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A built-in part's name and description (an entry of `part list`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
 pub struct BuiltinInfo {
     /// The name to use on the command line.
     pub name: &'static str,
@@ -31,6 +31,27 @@ pub struct BuiltinInfo {
     pub kind: &'static str,
     /// What it is.
     pub description: &'static str,
+}
+
+/// The result of `ics part list --json` (docs/json.md): every built-in part.
+///
+/// ```
+/// let l = ics_io::library::PartList::builtins();
+/// assert!(l.parts.iter().any(|b| b.name == "tetrahedron" && b.kind == "polyhedron"));
+/// ```
+#[derive(Clone, Debug, PartialEq, serde::Serialize, schemars::JsonSchema)]
+pub struct PartList {
+    /// The built-in parts.
+    pub parts: Vec<BuiltinInfo>,
+}
+
+impl PartList {
+    /// The list of [`BUILTINS`].
+    pub fn builtins() -> PartList {
+        PartList {
+            parts: BUILTINS.to_vec(),
+        }
+    }
 }
 
 /// All built-in parts.

@@ -10,7 +10,6 @@ use ics_core::report::{PartReport, PartShow};
 use ics_core::Tolerances;
 use pyo3::prelude::*;
 use pyo3::types::PyString;
-use serde::Serialize;
 use serde_json::Value;
 use std::sync::Arc;
 
@@ -317,30 +316,10 @@ pub fn polygon_arg(arg: &Bound<'_, PyAny>) -> PyResult<(String, Arc<ConvexPolygo
     Ok((name.to_string(), Arc::new(p), report))
 }
 
-/// One built-in part of `ics part list --json` (the CLI's `BuiltinEntry`,
-/// which lives in ics-cli; the test `test_builtins_list` holds the two
-/// byte-identical).
-#[derive(Clone, Serialize)]
-pub struct BuiltinEntry {
-    /// Its name.
-    pub name: &'static str,
-    /// `polyhedron` or `polygon`.
-    pub kind: &'static str,
-    /// One line about it.
-    pub description: &'static str,
-}
-
-/// The document of `ics part list --json` (the CLI's `PartList`).
-#[derive(Clone, Serialize)]
-pub struct PartListDoc {
-    /// The built-in parts.
-    pub parts: Vec<BuiltinEntry>,
-}
-
 crate::typed_report!(
     PartList,
     "PartList",
-    PartListDoc,
+    ics_io::library::PartList,
     "The built-in parts (`ics part list --json`): `parts`, a list of records `name`, `kind`, \
      `description`; iterating gives the records."
 );
@@ -369,15 +348,7 @@ impl PartList {
 /// `kind`, `description`; `to_json()` is the CLI's document.
 #[pyfunction]
 fn builtins() -> PartList {
-    let parts = ics_io::library::BUILTINS
-        .iter()
-        .map(|b| BuiltinEntry {
-            name: b.name,
-            kind: b.kind,
-            description: b.description,
-        })
-        .collect();
-    PartList::new("part list", PartListDoc { parts })
+    PartList::new("part list", ics_io::library::PartList::builtins())
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

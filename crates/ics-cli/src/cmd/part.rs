@@ -5,7 +5,6 @@ use crate::text::printable;
 use clap::{Args, Subcommand};
 use ics_core::report::{PartReport, PartShow};
 use ics_io::{library, Part};
-use serde::Serialize;
 
 /// Part commands.
 #[derive(Subcommand, Debug)]
@@ -106,37 +105,11 @@ fn show(a: ShowArgs) -> anyhow::Result<()> {
 
 fn list(a: ListArgs) -> anyhow::Result<()> {
     if a.json {
-        let parts = library::BUILTINS
-            .iter()
-            .map(|b| BuiltinEntry {
-                name: b.name,
-                kind: b.kind,
-                description: b.description,
-            })
-            .collect();
-        crate::out::print_json("part list", &PartList { parts })?;
+        crate::out::print_json("part list", &library::PartList::builtins())?;
     } else {
         for b in library::BUILTINS {
             outln!("{:<14} {:<11} {}", b.name, b.kind, b.description)?;
         }
     }
     Ok(())
-}
-
-/// One built-in part.
-#[derive(Serialize, schemars::JsonSchema)]
-pub struct BuiltinEntry {
-    /// Its name.
-    pub name: &'static str,
-    /// `"polyhedron"` or `"polygon"`.
-    pub kind: &'static str,
-    /// What it is.
-    pub description: &'static str,
-}
-
-/// The result of `ics part list --json`.
-#[derive(Serialize, schemars::JsonSchema)]
-pub struct PartList {
-    /// The built-in parts.
-    pub parts: Vec<BuiltinEntry>,
 }
