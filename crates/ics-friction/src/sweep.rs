@@ -110,8 +110,20 @@ pub fn sweep(
     parameter: SweepParameter,
     values: &[Real],
 ) -> Result<Vec<SweepRow>, FrictionError> {
+    sweep_with_progress(base, parameter, values, &mut |_, _| {})
+}
+
+/// [`sweep`], calling `progress(done, total)` after each row (for a progress
+/// bar; the rows are the same).
+pub fn sweep_with_progress(
+    base: &JammingSetting,
+    parameter: SweepParameter,
+    values: &[Real],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Vec<SweepRow>, FrictionError> {
     let mut out = Vec::with_capacity(values.len());
-    for &x in values {
+    for (i, &x) in values.iter().enumerate() {
+        progress(i, values.len());
         let s = match parameter {
             SweepParameter::Direction => base.clone().with_direction(x),
             SweepParameter::Radius => base.clone().with_radius(x)?,
@@ -133,6 +145,7 @@ pub fn sweep(
             saturated: r.saturated,
         });
     }
+    progress(values.len(), values.len());
     Ok(out)
 }
 

@@ -84,6 +84,8 @@ struct RangeArgs {
     /// Sweep points
     #[arg(long, default_value_t = 200, value_name = "N")]
     steps: usize,
+    #[command(flatten)]
+    quiet: crate::opts::QuietOpt,
 }
 
 #[derive(Args, Debug)]
@@ -242,7 +244,10 @@ fn run_range(a: RangeArgs) -> anyhow::Result<()> {
     let range = problem.range().map_err(user)?;
     let mut report = JammingReport::new(&name, &s, range);
     if let Some((p, v)) = &values {
-        report.sweep = sweep::sweep(&s, *p, v).map_err(user)?;
+        let bar = crate::progress::Progress::new(v.len() as u64, "sweep", a.quiet.quiet);
+        report.sweep = sweep::sweep_with_progress(&s, *p, v, &mut |done, _| bar.set(done as u64))
+            .map_err(user)?;
+        bar.finish();
         report.sweep_parameter = Some(*p);
         report.counts.sweep_rows = report.sweep.len();
     }
