@@ -17,7 +17,7 @@ enum Obstacles {
 
 /// The results shown, as written by the earlier sections, with what each
 /// is and the obstacles they avoided.
-const RESULTS: [(&str, &str, Obstacles); 13] = [
+const RESULTS: [(&str, &str, Obstacles); 14] = [
     (
         "fixture/tetrahedron-fixtures.json",
         "the 50 best fixtures of the tetrahedron",
@@ -34,8 +34,13 @@ const RESULTS: [(&str, &str, Obstacles); 13] = [
         Obstacles::None,
     ),
     (
-        "manipulation/plan.json",
-        "the in-hand manipulation plan, animated in 3D",
+        "manipulation/plan-discrete.json",
+        "the in-hand manipulation plan (discrete planner), animated in 3D",
+        Obstacles::None,
+    ),
+    (
+        "manipulation/plan-icsu.json",
+        "the in-hand manipulation plan (ICSU planner, continuous heights), animated in 3D",
         Obstacles::None,
     ),
     (
