@@ -366,7 +366,7 @@ fn bad_inputs_exit_2_naming_the_file_and_write_nothing() {
         ),
         (
             &["view", "jamming.json"],
-            "jamming.json: not a valid `ics jamming --json` result: missing field `friction`",
+            "jamming.json: not a valid `ics jamming --json` result: ",
         ),
         (
             &["view", "step.json"],

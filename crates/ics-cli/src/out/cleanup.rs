@@ -5,6 +5,17 @@ use std::sync::Mutex;
 
 static TEMPS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
+/// Held while a file is written into a temporary folder, and by
+/// [`remove_all`] until the process exits: a removal never races a write
+/// (a folder receiving new files could not be removed), and nothing is
+/// written after it.
+static WRITES: Mutex<()> = Mutex::new(());
+
+/// The guard to hold while writing into a registered temporary folder.
+pub(crate) fn write_guard() -> std::sync::MutexGuard<'static, ()> {
+    WRITES.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// Remember a temporary file or folder.
 pub(crate) fn register(p: &Path) {
     if let Ok(mut v) = TEMPS.lock() {
@@ -19,15 +30,18 @@ pub(crate) fn forget(p: &Path) {
     }
 }
 
-/// Remove every registered temporary path.
+/// Remove every registered temporary path; the process must exit next
+/// (no more writes into temporary folders are allowed).
 pub(crate) fn remove_all() {
+    // Kept locked until the process exits: a write in progress finishes
+    // first, and none starts after.
+    std::mem::forget(write_guard());
     let paths = match TEMPS.lock() {
         Ok(mut v) => std::mem::take(&mut *v),
         Err(_) => return,
     };
     for p in paths {
-        // The main thread may still be writing into a folder while it is
-        // removed: retry until it is gone.
+        // Retry a few times in case the file system is slow to let go.
         for _ in 0..20 {
             if p.is_dir() {
                 let _ = std::fs::remove_dir_all(&p);

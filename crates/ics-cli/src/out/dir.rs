@@ -102,6 +102,7 @@ impl OutDir {
 
     /// Write `rel` (a path relative to the folder; subfolders are created).
     pub fn write(&self, rel: &str, contents: impl AsRef<[u8]>) -> anyhow::Result<()> {
+        let _writing = cleanup::write_guard();
         let p = self.staging.join(rel);
         // Subfolders are made one by one below the staging folder, never the
         // staging folder itself: once a signal handler has removed it,
@@ -148,6 +149,8 @@ impl OutDir {
                 env!("CARGO_PKG_VERSION")
             ),
         )?;
+        // The swap is not interrupted halfway by a signal's cleanup.
+        let _swapping = cleanup::write_guard();
         let target = self.target.clone();
         if std::fs::symlink_metadata(&target).is_ok() {
             let old = self.staging.with_file_name(
