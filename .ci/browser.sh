@@ -53,7 +53,9 @@ ics=$root/target/release/ics
 work=$(mktemp -d)
 trap 'rm -rf "$committed" "$work"' EXIT
 obstacles=$root/data/parts/obstacles.json
-"$ics" fixture tetrahedron --grid 3 --heights 4 --limit 20 --json --quiet > "$work/fixture.json"
+# The irregular decahedron: the best 20 fixtures of the regular tetrahedron are
+# symmetric copies of one another and look alike in 3D.
+"$ics" fixture decahedron --grid 3 --heights 4 --limit 20 --json --quiet > "$work/fixture.json"
 "$ics" grasp tetrahedron --with-ics --json --quiet > "$work/grasp.json"
 "$ics" manipulate tetrahedron --from node:0 --to node:100 --json --quiet > "$work/manipulate.json"
 "$ics" robots plan triangle --robot-radius 31 --start 0,0,0 --goal 650,120,1 --obstacles "$obstacles" --json > "$work/plan.json"

@@ -148,7 +148,7 @@ try {
   const box = await page.locator('#canvas3d').boundingBox();
   await page.mouse.click(box.x + where[0], box.y + where[1]);
   const picked = await page.locator('#picked').innerText();
-  check('fixture: clicking the part in 3D picks what is drawn there', /tetrahedron|locator|plate|contact/.test(picked) && !/click an object/.test(picked), picked);
+  check('fixture: clicking the part in 3D picks what is drawn there', /decahedron|tetrahedron|locator|plate|contact/.test(picked) && !/click an object/.test(picked), picked);
 
   // 1: grasps with ICS slices.
   check('result 1 is a grasp set', (await open(1)) === 'grasp');
