@@ -40,6 +40,7 @@ mod ics;
 mod icsu;
 mod params;
 mod plan;
+mod plan_report;
 mod prune;
 mod reach;
 mod report;
@@ -68,6 +69,7 @@ pub use plan::{
     PinSetting, PlanPose, PlanStep, Planner, Planning, PlanningGraph, Request, RequestError,
     StepKind, DEFAULT_MARGIN,
 };
+pub use plan_report::PlanError;
 pub use reach::{reach, strongly_connected_components, Digraph, ReachStats};
 pub use report::{GraspEntry, GraspIcsSummary, GraspReport};
 pub use sinusoid::{grasp_quadruple, grasp_sinusoid, ContactSinusoid};

@@ -5,10 +5,9 @@ use crate::out::OutDir;
 use crate::progress::Progress;
 use crate::{bad_input, no_solution, outln};
 use clap::Args;
-use ics_core::report::PartReport;
 use ics_gripper::{
-    face_quadruples, EndpointReport, IcsModel, ManipulationOptions, ManipulationReport, PlanStep,
-    Planner, Planning, PlanningGraph, Request, StepKind,
+    face_quadruples, EndpointReport, IcsModel, ManipulationOptions, ManipulationReport, PlanError,
+    PlanStep, Planner, Planning, PlanningGraph, Request, StepKind,
 };
 use std::path::PathBuf;
 use std::time::Instant;
@@ -95,7 +94,7 @@ pub fn run(a: ManipulateArgs) -> anyhow::Result<()> {
     let bar = Progress::new(
         face_quadruples(&part, &params).0.len() as u64,
         "manipulation graph",
-        a.quiet.quiet || a.json,
+        a.quiet.quiet,
     );
     let planning = Planning::build(&part, &params, &options, &|n| bar.set(n as u64))?;
     bar.finish();
@@ -108,59 +107,18 @@ pub fn run(a: ManipulateArgs) -> anyhow::Result<()> {
             params.heights
         );
     }
-    let resolve = |r: &Request, flag: &str| match planning.resolve(r, &part) {
-        Ok(e) => Ok(e),
-        Err(e) => Err(anyhow::Error::new(crate::error::InputError(format!(
-            "--{flag}: {e}"
-        )))),
-    };
-    let s = resolve(&from, "from")?;
-    let g = resolve(&to, "to")?;
-    if s.config.bottom_face != g.config.bottom_face {
-        no_solution!(
-            "no plan: the start rests on face {} and the goal on face {} (moves keep the bottom face on the plate)",
-            s.config.bottom_face,
-            g.config.bottom_face
-        );
-    }
-    let Some(steps) = planning.plan(&s, &g) else {
-        let reach = planning
-            .digraph
-            .distances(s.node)
-            .iter()
-            .enumerate()
-            .filter(|&(v, &d)| d != u32::MAX && planning.is_configuration(v))
-            .count();
-        no_solution!(
-            "no plan from node {} to node {}: the goal is not reachable ({reach} configurations are)",
-            s.node,
-            g.node
-        );
-    };
-    let seconds = t.elapsed().as_secs_f64();
-    let requested = |r: &Request| match *r {
-        Request::Node(_) => None,
-        Request::Pose { x, y, theta, .. } => Some([x, y, theta]),
-    };
-    let mut counts = planning.counts();
-    counts.moves = steps.len().saturating_sub(1);
-    let report = ManipulationReport {
-        part: PartReport::polyhedron(&name, &part),
-        gripper: params,
-        model: options,
-        from: EndpointReport {
-            requested: requested(&from),
-            node: s.node,
-            config: planning.pose(&s.config),
-        },
-        to: EndpointReport {
-            requested: requested(&to),
-            node: g.node,
-            config: planning.pose(&g.config),
-        },
-        steps,
-        counts,
-        seconds,
+    let report = match ManipulationReport::compute(
+        &name,
+        &part,
+        &planning,
+        &from,
+        &to,
+        t.elapsed().as_secs_f64(),
+    ) {
+        Ok(r) => r,
+        Err(PlanError::Start(e)) => bad_input!("--from: {e}"),
+        Err(PlanError::Goal(e)) => bad_input!("--to: {e}"),
+        Err(e) => no_solution!("{e}"),
     };
     if let Some(dir) = svg {
         write_pictures(&dir, &part, &planning, &report, &name)?;

@@ -1,10 +1,9 @@
 //! Demo section: in-hand manipulation with the gripper (§4.4, §4.5).
 
 use crate::report::{figure, table, Report, Section};
-use ics_core::report::PartReport;
 use ics_gripper::{
-    CriticalKind, EndpointReport, GripperParams, ManipulationOptions, ManipulationReport, Planner,
-    Planning, PlanningGraph,
+    CriticalKind, GripperParams, ManipulationOptions, ManipulationReport, Planner, Planning,
+    PlanningGraph, Request,
 };
 use std::time::Instant;
 
@@ -49,47 +48,31 @@ pub fn section(r: &mut Report) -> anyhow::Result<()> {
                 }
             }
         }
-        let (Some(from), Some(to)) = (planning.endpoint_of(best.0), planning.endpoint_of(best.1))
-        else {
+        let Ok(report) = ManipulationReport::compute(
+            &name,
+            &part,
+            &planning,
+            &Request::Node(best.0),
+            &Request::Node(best.1),
+            build,
+        ) else {
             continue;
         };
-        let Some(steps) = planning.plan(&from, &to) else {
-            continue;
-        };
+        let (from, to, steps) = (&report.from, &report.to, &report.steps);
         let tag = options.planner.name();
-        let moves = steps.len() - 1;
+        let moves = report.counts.moves;
         r.write(
             &format!("manipulation/plan-{tag}.svg"),
             &ics_viz::gripper::plan_strip(
                 &part,
                 &params,
-                &steps,
+                steps,
                 &format!(
                     "{name}: a {moves}-move plan ({tag} planner, {} regions)",
                     options.ics
                 ),
             ),
         )?;
-        let mut counts = c;
-        counts.moves = moves;
-        let report = ManipulationReport {
-            part: PartReport::polyhedron(&name, &part),
-            gripper: params,
-            model: options,
-            from: EndpointReport {
-                requested: None,
-                node: from.node,
-                config: planning.pose(&from.config),
-            },
-            to: EndpointReport {
-                requested: None,
-                node: to.node,
-                config: planning.pose(&to.config),
-            },
-            steps,
-            counts,
-            seconds: build,
-        };
         r.write_doc(
             &format!("manipulation/plan-{tag}.json"),
             "manipulate",
