@@ -206,12 +206,17 @@ impl TripleGeometry {
 
 /// The fraction of a triple's largest span below which heights are not
 /// used to move the part ([`PinTriple::robust`]).
-pub const ROBUST: Real = 0.25;
+pub const ROBUST: Real = 0.0;
 
 /// The smallest thesis span (× the pitch) of the heights a triple uses to
 /// move the part: regions thinner than this are beyond an actuator's
 /// precision, and triples that never reach it are not used.
 pub const MIN_SPAN: Real = 0.02;
+
+/// The grid of extra height samples of the triples that are hard to enter
+/// ([`PinTriple::densify`], [`IcsuGraph::build`]): `DENSE_GRID ×
+/// DENSE_GRID` cells over the robust heights.
+pub const DENSE_GRID: usize = 12;
 
 /// One pin triple with continuous heights (§4.5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -251,8 +256,12 @@ pub struct PinTriple {
     /// Half-width of the widest orientation range (π: whole circle).
     pub half_range: Real,
     /// Heights with whole-slice capture regions (the centre of `P(θ₀)` and
-    /// points half-way to its vertices).
+    /// points half-way to its vertices, then the [`PinTriple::densify`]
+    /// grid for triples that are hard to enter).
     pub samples: Vec<HeightSample>,
+    /// How many of the last `samples` were added by [`PinTriple::densify`].
+    #[serde(default)]
+    pub densified: usize,
 }
 
 impl PinTriple {
@@ -353,6 +362,7 @@ impl PinTriple {
             span_max: 0.0,
             half_range: 0.0,
             samples: Vec::new(),
+            densified: 0,
         };
         let base = polygon_from_halfplanes(&t.admissible, 2.0 * stroke + 1.0);
         if base.len() < 3 {
@@ -431,6 +441,63 @@ impl PinTriple {
                 s.opening = exact.certified_opening(q, &pos, &h, &ics, 4);
                 let span = s.opening - (s.offset - self.amplitude);
                 self.half_range = self.half_range.max(arc_half_width(self.amplitude, span));
+            }
+        }
+    }
+
+    /// Add height samples on an `n × n` grid over the robust heights
+    /// (the grid's cell centres inside them), with openings certified by
+    /// the exact model, and widen the orientation range accordingly: more
+    /// whole slices `T(δ, θ)` of the ICSU to capture the part with
+    /// (issue 14, [`DENSE_GRID`]). The existing samples are kept.
+    pub fn densify(
+        &mut self,
+        q: &Quadruple,
+        params: &GripperParams,
+        exact: &crate::exact::ExactModel,
+        n: usize,
+    ) {
+        let pos = cells_pos(&self.cells, params);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            Real::INFINITY,
+            Real::NEG_INFINITY,
+            Real::INFINITY,
+            Real::NEG_INFINITY,
+        );
+        for p in &self.robust {
+            x0 = x0.min(p.x);
+            x1 = x1.max(p.x);
+            y0 = y0.min(p.y);
+            y1 = y1.max(p.y);
+        }
+        let m = self.robust.len();
+        for i in 0..n {
+            for j in 0..n {
+                let eta = Point2::new(
+                    x0 + (x1 - x0) * (i as Real + 0.5) / n as Real,
+                    y0 + (y1 - y0) * (j as Real + 0.5) / n as Real,
+                );
+                let inside = (0..m).all(|k| {
+                    let (a, b) = (self.robust[k], self.robust[(k + 1) % m]);
+                    (b - a).perp(&(eta - a)) > 0.0
+                });
+                if !inside {
+                    continue;
+                }
+                let h = [0.0, eta.x, eta.y];
+                let Some(ics) = GraspIcs::from_pins(q, &pos, &h) else {
+                    continue;
+                };
+                let opening = exact.certified_opening(q, &pos, &h, &ics, 4);
+                let span = opening - ics.delta0;
+                self.half_range = self.half_range.max(arc_half_width(self.amplitude, span));
+                self.samples.push(HeightSample {
+                    eta,
+                    offset: ics.sinusoid.offset,
+                    thesis: ics.delta_star,
+                    opening,
+                });
+                self.densified += 1;
             }
         }
     }
@@ -763,7 +830,35 @@ impl IcsuGraph {
             stats: IcsuStats::default(),
         };
         let t1 = Instant::now();
-        let (mut edges, pairs) = g.switches();
+        let (mut edges, mut pairs) = g.switches(None);
+        if let Some(m) = &exact {
+            // Triples that are hard to enter get more certified samples,
+            // and the switches into them are sought again.
+            let weak = g.weak_triples(&edges);
+            if !weak.is_empty() {
+                let quads = &g.quadruples;
+                let mut densified: Vec<(usize, PinTriple)> = weak
+                    .par_iter()
+                    .map(|&t| {
+                        let mut tr = g.triples[t].clone();
+                        tr.densify(&quads[tr.quadruple], params, m, DENSE_GRID);
+                        (t, tr)
+                    })
+                    .collect();
+                for (t, tr) in densified.drain(..) {
+                    g.triples[t] = tr;
+                }
+                let mut is_weak = vec![false; g.triples.len()];
+                for &t in &weak {
+                    is_weak[t] = true;
+                }
+                let (more, n) = g.switches(Some(&is_weak));
+                edges.extend(more);
+                edges.sort_unstable();
+                edges.dedup();
+                pairs += n;
+            }
+        }
         if !g.cages.is_empty() {
             edges.extend(g.cage_edges());
         }
@@ -855,7 +950,37 @@ impl IcsuGraph {
         out
     }
 
-    fn switches(&self) -> (Vec<(u32, u32)>, usize) {
+    /// The triples with a node outside the largest strongly connected
+    /// component of its bottom face (over the immobilizing nodes), for the
+    /// switches `edges` found so far.
+    fn weak_triples(&self, edges: &[(u32, u32)]) -> Vec<usize> {
+        let d = Digraph::from_edges(self.nodes.len(), edges);
+        let (comp, ncomp) = crate::reach::strongly_connected_components(&d);
+        let nt = self.triples.len();
+        let end = self.first_node[nt];
+        let mut size = vec![0usize; ncomp];
+        for &c in &comp[..end] {
+            size[c as usize] += 1;
+        }
+        let mut best: BTreeMap<usize, (usize, u32)> = BTreeMap::new();
+        for (v, &c) in comp[..end].iter().enumerate() {
+            let f = self.bottom_face(v);
+            let e = best.entry(f).or_insert((0, c));
+            if size[c as usize] > e.0 {
+                *e = (size[c as usize], c);
+            }
+        }
+        (0..nt)
+            .filter(|&t| {
+                let f = self.triples[t].bottom_face;
+                (self.first_node[t]..self.first_node[t + 1]).any(|v| comp[v] != best[&f].1)
+            })
+            .collect()
+    }
+
+    /// The switches between triples, into the triples flagged in `only`
+    /// (all when `None`), and the number of pairs of triples examined.
+    fn switches(&self, only: Option<&[bool]>) -> (Vec<(u32, u32)>, usize) {
         // Candidate pairs: same bottom face, θ_A within B's widest range.
         let mut by_face: BTreeMap<usize, Vec<(Real, usize)>> = BTreeMap::new();
         for (i, t) in self.triples.iter().enumerate() {
@@ -869,6 +994,9 @@ impl IcsuGraph {
         }
         let mut pairs = Vec::new();
         for (ib, tb) in self.triples.iter().enumerate() {
+            if only.is_some_and(|w| !w[ib]) {
+                continue;
+            }
             let sorted = &by_face[&tb.bottom_face];
             if tb.half_range >= PI {
                 pairs.extend(sorted.iter().filter(|e| e.1 != ib).map(|e| (e.1, ib)));

@@ -62,7 +62,7 @@ pub use ics::{CriticalEvent, CriticalKind, CriticalSinusoid, GraspIcs, PinLine};
 pub use icsu::{
     Affine2, Capture, IcsuGraph, IcsuNode, IcsuStats, LinearCritical, PieceHeights, PinTriple,
 };
-pub use icsu::{HeightSample, MIN_SPAN, ROBUST};
+pub use icsu::{HeightSample, DENSE_GRID, MIN_SPAN, ROBUST};
 pub use params::{GripperParams, Pruning};
 pub use plan::{
     Endpoint, EndpointReport, ManipulationCounts, ManipulationOptions, ManipulationReport,

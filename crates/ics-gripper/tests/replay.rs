@@ -12,7 +12,8 @@ use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::Real;
 use ics_core::shapes;
 use ics_gripper::{
-    GripperParams, IcsModel, ManipulationOptions, PlanStep, Planner, Planning, Request, StepKind,
+    GripperParams, IcsModel, ManipulationOptions, PlanStep, Planner, Planning, PlanningGraph,
+    Request, StepKind,
 };
 use std::f64::consts::PI;
 
@@ -221,6 +222,58 @@ fn irregular_part_and_caged_moves_replayed() {
     }
     assert!(done > 0, "no caged move found");
     eprintln!("caged moves: {done} moves replayed");
+}
+
+/// Switches found only thanks to the densified height samples (issue 14,
+/// round 4): the capture uses one of the grid samples added to a triple
+/// that was hard to enter. Each such switch, from the start triple's
+/// centre heights, is expanded and replayed from the real geometry.
+#[test]
+fn densified_captures_replayed() {
+    let p = GripperParams::default();
+    let part = common_parts::irregular_tetrahedron();
+    let pl = Planning::build(&part, &p, &ManipulationOptions::default(), &|_| {}).unwrap();
+    let PlanningGraph::Icsu(g) = &pl.graph else {
+        panic!("the default planner is ICSU")
+    };
+    let dense_triples = g.triples.iter().filter(|t| t.densified > 0).count();
+    assert!(dense_triples > 0, "no triple was densified");
+    let mut done = 0;
+    let mut faces = std::collections::BTreeSet::new();
+    'outer: for a in 0..pl.node_count() {
+        if !pl.is_configuration(a) {
+            continue;
+        }
+        for &b in pl.digraph.successors(a) {
+            let b = b as usize;
+            if !pl.is_configuration(b) || faces.contains(&g.bottom_face(b)) {
+                continue;
+            }
+            let Some((_, cap)) = g.switch(a, b) else {
+                continue;
+            };
+            let tb = &g.triples[g.nodes[b].triple as usize];
+            let first_dense = tb.samples.len() - tb.densified;
+            let dense = tb.samples[first_dense..]
+                .iter()
+                .any(|s| (s.eta - cap.eta).norm() < 1e-12);
+            if !dense {
+                continue;
+            }
+            let (ea, eb) = (pl.endpoint_of(a).unwrap(), pl.endpoint_of(b).unwrap());
+            let steps = pl.expand(&[a, b], &ea, &eb).expect("the switch expands");
+            done += replay(&part, &p, &steps);
+            faces.insert(g.bottom_face(b));
+            if faces.len() >= 3 {
+                break 'outer;
+            }
+            continue 'outer;
+        }
+    }
+    assert!(done > 0, "no switch uses a densified sample");
+    eprintln!(
+        "densified captures: {done} moves replayed on faces {faces:?} ({dense_triples} triples densified)"
+    );
 }
 
 mod common_parts {
