@@ -78,6 +78,18 @@ impl ClosingResult {
     }
 }
 
+impl InHandStep {
+    /// Whether this step did what the plan says: immobilized at the
+    /// planned pose, or, for a caged step, kept the part in the region.
+    pub fn success(&self, acc: &Acceptance) -> bool {
+        if self.caged {
+            self.closing.stayed(acc)
+        } else {
+            self.closing.success(acc)
+        }
+    }
+}
+
 struct Watch<'a> {
     reader: &'a FaceReader,
     setting: &'a PinSetting,
@@ -173,6 +185,11 @@ pub struct InHandStep {
     /// is in the new node's maximum ICS region as planned; `None` for the
     /// start node (no pins are changed there).
     pub entry_clearance: Option<Real>,
+    /// A caged step of an ICSU plan (issue 14): the jaws stop where the
+    /// part is caged, so success is staying in the region (`min_clearance`),
+    /// not reaching a pose.
+    #[serde(default)]
+    pub caged: bool,
     /// The closing onto this node.
     pub closing: ClosingResult,
 }
@@ -196,7 +213,7 @@ pub fn run_in_hand(
         return out;
     };
     let squeeze = settings.squeeze * part.diameter();
-    let d0 = first.delta0(params) - squeeze;
+    let d0 = first.close_target(params, squeeze);
     let reader0 = FaceReader::new(part, first.bottom_face);
     // The start: immobilized at the first node, or anywhere in its V(δ*)
     // with the jaws at δ*, closed onto the first node.
@@ -222,20 +239,21 @@ pub fn run_in_hand(
     out.push(InHandStep {
         step: 0,
         entry_clearance: None,
+        caged: first.caged_at.is_some(),
         closing: r,
     });
     for (k, pair) in plan.windows(2).enumerate() {
         let (prev, next) = (&pair[0], &pair[1]);
         let reader = FaceReader::new(part, next.bottom_face);
         // Open the current jaws to their δ*.
-        let (p0, ps) = (prev.delta0(params) - squeeze, prev.delta_star(params));
+        let (p0, ps) = (prev.close_target(params, squeeze), prev.delta_star(params));
         w.drive(prev, p0, ps, &mut |_, _| {});
         // Change the pins with the jaws open, at the new δ*.
         let ns = next.delta_star(params);
         let here = reader.read(&w.pose(), next.ics.theta0);
         let entry = next.clearance(&here, params, ns) / w.scale();
         w.teleport_pins(next, ns);
-        let n0 = next.delta0(params) - squeeze;
+        let n0 = next.close_target(params, squeeze);
         let mut watch = Watch {
             reader: &reader,
             setting: next,
@@ -256,6 +274,7 @@ pub fn run_in_hand(
         out.push(InHandStep {
             step: k + 1,
             entry_clearance: Some(entry),
+            caged: next.caged_at.is_some(),
             closing: r,
         });
     }

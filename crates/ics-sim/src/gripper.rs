@@ -26,8 +26,20 @@ pub struct PinSetting {
     pub shift: Vector2,
     /// Height shift (in height steps).
     pub lift: i64,
-    /// The planned immobilized pose (part → gripper frame).
+    /// The planned immobilized pose (part → gripper frame); for a cage,
+    /// the centre of the squeezed region.
     pub planned: Pose3,
+    /// Absolute tip offsets (lengths: the tip of pin `i` is at `δ −
+    /// offsets[i]`) of continuous heights (ICSU plans, §4.5); `None` for
+    /// the discrete heights `(pins[i][2] + lift) · height_step`. With
+    /// offsets, `ics` is computed from them directly and `lift` is 0.
+    pub offsets: Option<[Real; 3]>,
+    /// A caged step (issue 14): the jaws stop at this opening, where the
+    /// part is caged, not immobilized (no pose to reach).
+    pub caged_at: Option<Real>,
+    /// Model the pins' shafts (capsules up from the tips), which the exact
+    /// regions rely on; the thesis's regions need only the tips.
+    pub shafts: bool,
 }
 
 impl PinSetting {
@@ -41,13 +53,26 @@ impl PinSetting {
     }
     /// The pin tip centres at jaw separation δ.
     pub fn tips(&self, p: &GripperParams, delta: Real) -> [Point3; 3] {
-        self.pins.map(|q| {
+        [0, 1, 2].map(|i| {
+            let q = self.pins[i];
+            let off = match self.offsets {
+                Some(o) => o[i],
+                None => (q[2] + self.lift) as Real * p.height_step,
+            };
             Point3::new(
                 q[0] as Real * p.pitch + self.shift.x,
                 q[1] as Real * p.pitch + self.shift.y,
-                delta - (q[2] + self.lift) as Real * p.height_step,
+                delta - off,
             )
         })
+    }
+    /// Where the closing onto this setting stops: δ₀ less the squeeze for
+    /// an immobilizing setting, the cage's opening for a caged one.
+    pub fn close_target(&self, p: &GripperParams, squeeze: Real) -> Real {
+        match self.caged_at {
+            Some(d) => d,
+            None => self.delta0(p) - squeeze,
+        }
     }
     /// `min_i C_i(x, y, θ, δ) / √(1 + d_i²)` (eq. 4.3) for a world
     /// configuration: the smallest distance of a pin tip centre from its
@@ -218,12 +243,19 @@ impl<'a> GripperWorld<'a> {
             collider,
         );
         let tips = setting.tips(params, delta);
+        let radius = params.pin_radius.max(1e-3 * scale);
         let pins = tips.map(|t| {
+            // A tip sphere, or a capsule from the tip up past the part's
+            // top (the shaft) when the regions rely on the shafts.
+            let c = if setting.shafts {
+                ColliderBuilder::capsule_z(scale, radius).translation(Vector::new(0.0, 0.0, scale))
+            } else {
+                ColliderBuilder::ball(radius)
+            };
             world
                 .insert(
                     RigidBodyBuilder::kinematic_position_based().translation(d3::p(&t)),
-                    ColliderBuilder::ball(params.pin_radius.max(1e-3 * scale))
-                        .friction(friction)
+                    c.friction(friction)
                         .friction_combine_rule(CoefficientCombineRule::Min)
                         .restitution(0.0),
                 )

@@ -385,7 +385,7 @@ fn in_hand(
                 .iter()
                 .map(|s| s.closing.penetration.pins.max(s.closing.penetration.plate))
                 .fold(0.0, Real::max);
-            let ok = steps.iter().all(|s| s.closing.success(&acc));
+            let ok = steps.iter().all(|s| s.success(&acc));
             let stayed = margin >= -acc.region;
             let s0 = start.unwrap_or_else(|| {
                 let c = crate::gripper::FaceReader::new(part, first.bottom_face)

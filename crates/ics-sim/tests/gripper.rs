@@ -26,6 +26,9 @@ fn settings_of(part: &ics_core::geometry::ConvexPolyhedron) -> Vec<PinSetting> {
                 shift: Vector2::zeros(),
                 lift: 0,
                 planned: g.pose,
+                offsets: None,
+                caged_at: None,
+                shafts: false,
             })
         })
         .collect()

@@ -66,6 +66,9 @@ pub fn grasps(v: &Value) -> Result<GripperInput<Vec<(usize, PinSetting)>>, Input
                 shift: Vector2::zeros(),
                 lift: 0,
                 planned: found.pose,
+                offsets: None,
+                caged_at: None,
+                shafts: false,
             },
         ));
     }
@@ -96,6 +99,9 @@ pub fn grasp_settings(
                     shift: Vector2::zeros(),
                     lift: 0,
                     planned: g.pose,
+                    offsets: None,
+                    caged_at: None,
+                    shafts: false,
                 },
             ))
         })

@@ -116,9 +116,12 @@ pub fn in_hand_plan(v: &Value) -> Result<GripperInput<Vec<PinSetting>>, InputErr
             let planner = m.get("planner").and_then(Value::as_str).unwrap_or("");
             let ics = m.get("ics").and_then(Value::as_str).unwrap_or("");
             if planner != "discrete" || ics != "thesis" {
-                return bad(format!(
-                    "the plan uses the {planner} planner on {ics} regions; ics simulate replays plans of `ics manipulate --planner discrete --ics thesis`"
-                ));
+                let r = ics_gripper::ManipulationReport::deserialize(v).map_err(|e| {
+                    InputError(format!(
+                        "not the JSON of `ics manipulate` as documented in docs/json.md: {e}"
+                    ))
+                })?;
+                return super::planned::planned(&r);
             }
             field(m, "margin", "model")?
         }
@@ -168,6 +171,9 @@ pub fn in_hand_plan(v: &Value) -> Result<GripperInput<Vec<PinSetting>>, InputErr
             shift,
             lift: abs[0][2],
             planned,
+            offsets: None,
+            caged_at: None,
+            shafts: false,
         };
         let file_pose = pose3(part_pose, &ctx)?;
         let close = field(e, "close_to", &ctx)?;
@@ -211,6 +217,9 @@ pub fn graph_plan(
                 shift,
                 lift: nd.lift as i64,
                 planned: FaceReader::new(part, gr.bottom_face).pose(cx, cy, ct),
+                offsets: None,
+                caged_at: None,
+                shafts: false,
             }
         })
         .collect()

@@ -16,6 +16,7 @@
 
 mod grasp;
 pub mod manipulate;
+mod planned;
 mod robots;
 
 pub use grasp::{grasp_settings, grasps};
