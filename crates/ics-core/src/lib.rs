@@ -42,6 +42,7 @@ pub mod rng;
 pub mod roots;
 pub mod shapes;
 pub mod tolerances;
+pub mod watch;
 pub mod wire;
 
 pub use error::GeometryError;

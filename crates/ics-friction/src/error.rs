@@ -48,6 +48,16 @@ pub enum FrictionError {
     /// LP bisection has no outer bracket.
     #[error("no maximum ICS region along this push direction ({0}); the LP bisection needs its orientation range as the outer bracket")]
     NoCage(String),
+    /// The caller stopped the computation through its
+    /// [`ics_core::watch::Watch`].
+    #[error("cancelled")]
+    Cancelled,
+}
+
+impl From<ics_core::watch::Cancelled> for FrictionError {
+    fn from(_: ics_core::watch::Cancelled) -> Self {
+        FrictionError::Cancelled
+    }
 }
 
 impl FrictionError {

@@ -32,6 +32,7 @@ use crate::setting::JammingSetting;
 use crate::trig::Trig;
 use ics_core::math::{Point2, Pose2, Real, Vector2};
 use ics_core::roots::{solve_cos_sin, TrigQuadratic};
+use ics_core::watch::Watch;
 use ics_robots::grasp::GrownEdge;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -442,11 +443,22 @@ pub struct FourRobotSearch {
     pub max_friction_angle: Real,
 }
 
-/// Check every placement of [`placement_grid`] (`n` per side).
+/// Check every placement of [`placement_grid`] (`n` per side; thesis §7.5).
 pub fn search(
     base: &JammingSetting,
     n: usize,
     start_fraction: Real,
+) -> Result<FourRobotSearch, FrictionError> {
+    search_watched(base, n, start_fraction, &Watch::none())
+}
+
+/// [`search`] reporting the placements checked (out of `n²`) to `watch`
+/// and stopping with [`FrictionError::Cancelled`] when asked to.
+pub fn search_watched(
+    base: &JammingSetting,
+    n: usize,
+    start_fraction: Real,
+    watch: &Watch,
 ) -> Result<FourRobotSearch, FrictionError> {
     if !(1..=200).contains(&n) {
         return Err(FrictionError::invalid(
@@ -455,7 +467,11 @@ pub fn search(
         ));
     }
     let mut placements = Vec::new();
-    for p in placement_grid(base, n) {
+    let grid = placement_grid(base, n);
+    let total = grid.len() as u64;
+    for (k, p) in grid.into_iter().enumerate() {
+        watch.check()?;
+        watch.report(k as u64, total);
         let s = FourRobotSetting {
             base: base.clone(),
             pushers: p,

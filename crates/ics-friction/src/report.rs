@@ -8,6 +8,7 @@ use crate::sweep::{SweepParameter, SweepRow};
 use crate::FrictionError;
 use ics_core::math::{Pose2, Real};
 use ics_core::report::PartReport;
+use ics_core::watch::Watch;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -155,6 +156,28 @@ impl FourRobotReport {
         start_fraction: Real,
         pose: Pose2,
     ) -> Result<FourRobotReport, FrictionError> {
+        Self::compute_watched(
+            name,
+            setting,
+            pushers,
+            grid,
+            start_fraction,
+            pose,
+            &Watch::none(),
+        )
+    }
+
+    /// [`FourRobotReport::compute`] reporting the search's placements to
+    /// `watch` and stopping with [`FrictionError::Cancelled`] when asked to.
+    pub fn compute_watched(
+        name: &str,
+        setting: &JammingSetting,
+        pushers: Option<[Real; 2]>,
+        grid: usize,
+        start_fraction: Real,
+        pose: Pose2,
+        watch: &Watch,
+    ) -> Result<FourRobotReport, FrictionError> {
         let t0 = std::time::Instant::now();
         let with = |p: [Real; 2]| FourRobotSetting {
             base: setting.clone(),
@@ -162,7 +185,7 @@ impl FourRobotReport {
             start_fraction,
         };
         let check = pushers.map(|p| four::check(&with(p))).transpose()?;
-        let search = four::search(setting, grid, start_fraction)?;
+        let search = four::search_watched(setting, grid, start_fraction, watch)?;
         let chosen = match &check {
             Some(c) if c.jam_free => Some(c.clone()),
             Some(_) => None,

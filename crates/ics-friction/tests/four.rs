@@ -439,3 +439,26 @@ fn report_matches_its_schema() {
     assert!(errors.is_empty(), "{errors:?}");
     assert_eq!(v["plan"]["steps"][0]["motion"], "line");
 }
+
+/// The search's progress hook sees every placement, a set cancel flag
+/// stops it with `Cancelled`, and watching changes nothing.
+#[test]
+fn search_watched_reports_placements_and_cancels() {
+    use ics_core::watch::Watch;
+    use std::sync::atomic::AtomicBool;
+    use std::sync::Mutex;
+    let s = ics_friction::four::FourRobotSetting::new(
+        ics_friction::cases::unit_triangle(0.0, 10f64.to_radians()),
+        [0.2, 0.8],
+    );
+    let seen = Mutex::new(Vec::new());
+    let report = |d: u64, t: u64| seen.lock().unwrap().push((d, t));
+    let w =
+        ics_friction::four::search_watched(&s.base, 3, 1.0, &Watch::new(&report, None)).unwrap();
+    assert_eq!(w, ics_friction::four::search(&s.base, 3, 1.0).unwrap());
+    let seen = seen.into_inner().unwrap();
+    assert_eq!(seen, (0..9).map(|k| (k, 9)).collect::<Vec<_>>());
+    let stop = AtomicBool::new(true);
+    let r = ics_friction::four::search_watched(&s.base, 3, 1.0, &Watch::cancellable(&stop));
+    assert_eq!(r.err(), Some(ics_friction::FrictionError::Cancelled));
+}

@@ -27,4 +27,14 @@ pub enum RobotsError {
     /// No plan was found within the iteration budget.
     #[error("no plan found: {0}")]
     NoPlan(String),
+    /// The caller stopped the computation through its
+    /// [`ics_core::watch::Watch`].
+    #[error("cancelled")]
+    Cancelled,
+}
+
+impl From<ics_core::watch::Cancelled> for RobotsError {
+    fn from(_: ics_core::watch::Cancelled) -> Self {
+        RobotsError::Cancelled
+    }
 }

@@ -16,6 +16,7 @@ use crate::error::RobotsError;
 use crate::micad::Micad;
 use crate::motion::{Motion, Step};
 use ics_core::math::{Point2, Pose2, Real, Vector2};
+use ics_core::watch::Watch;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -272,6 +273,19 @@ pub fn follow(
     opts: &FollowOptions,
     clear: &mut dyn FnMut(&StepProposal) -> bool,
 ) -> Result<Following, RobotsError> {
+    follow_watched(m, path, opts, clear, &Watch::none())
+}
+
+/// [`follow`] reporting the path parameter reached (in thousandths of
+/// the path's length) to `watch`, and stopping with
+/// [`RobotsError::Cancelled`] when asked to (thesis §6.3).
+pub fn follow_watched(
+    m: &Micad,
+    path: &PosePath,
+    opts: &FollowOptions,
+    clear: &mut dyn FnMut(&StepProposal) -> bool,
+    watch: &Watch,
+) -> Result<Following, RobotsError> {
     let start = path.at(0.0);
     let robots_start = m.robots_at(&start);
     let mut q = robots_start;
@@ -283,6 +297,8 @@ pub fn follow(
     let min = opts.min_step * m.radius;
     let mut group = 0;
     while s < end {
+        watch.check()?;
+        watch.report((1000.0 * s / end).clamp(0.0, 1000.0) as u64, 1000);
         if advances.len() >= opts.max_steps {
             return Err(RobotsError::NoPlan(format!(
                 "more than {} steps along the path",

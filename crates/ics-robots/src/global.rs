@@ -12,6 +12,7 @@ use crate::error::RobotsError;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{wrap_angle, Point2, Pose2, Real, Vector2};
 use ics_core::rng::SplitMix64;
+use ics_core::watch::Watch;
 
 /// Options of [`global_path`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -179,7 +180,10 @@ fn extend(t: &mut Tree, q: &Pose2, body: &Body, obs: &ObstacleSet, step: Real, g
 /// A collision-free path from `start` to `goal` for `poly` grown by
 /// `grow` among `obstacles` (thesis §6.4's first stage). `bounds` is the
 /// box sampled for translations. The poses have continuous θ (no wrap),
-/// ending at `goal.theta` plus a multiple of 2π.
+/// ending at `goal.theta` plus a multiple of 2π. `watch` receives the
+/// samples drawn out of `opts.max_samples` and can stop the search
+/// ([`RobotsError::Cancelled`]).
+#[allow(clippy::too_many_arguments)]
 pub fn global_path(
     poly: &ConvexPolygon,
     grow: Real,
@@ -188,6 +192,7 @@ pub fn global_path(
     goal: &Pose2,
     bounds: [Point2; 2],
     opts: &GlobalOptions,
+    watch: &Watch,
 ) -> Result<Vec<Pose2>, RobotsError> {
     let tol = 0.02 * grow.max(1e-9 * poly.diameter());
     let verts = grown_polygon(poly, grow, tol);
@@ -246,6 +251,10 @@ pub fn global_path(
             };
             for _ in 0..budget {
                 used += 1;
+                if used % 64 == 0 {
+                    watch.check()?;
+                    watch.report(used as u64, opts.max_samples as u64);
+                }
                 let q = Pose2 {
                     theta: rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
                     translation: Vector2::new(rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)),

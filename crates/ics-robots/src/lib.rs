@@ -35,4 +35,5 @@ pub use cage::{analyze_cage, analyze_cage_with, CageAnalysis, CageOptions, Captu
 pub use error::RobotsError;
 pub use grasp::{immobilizing_grasp, Grasp};
 pub use motion::{Motion, Step};
-pub use planner::{plan, ObstaclePlanner, PlanOptions, RobotPlan};
+pub use navigate::{navigate, navigate_watched};
+pub use planner::{plan, plan_watched, ObstaclePlanner, PlanOptions, RobotPlan};

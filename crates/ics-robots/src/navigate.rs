@@ -23,11 +23,12 @@
 use crate::clearance::ObstacleSet;
 use crate::envelope::Envelope;
 use crate::error::RobotsError;
-use crate::follow::{follow, FollowOptions, Following, PosePath, StepProposal};
+use crate::follow::{follow_watched, FollowOptions, Following, PosePath, StepProposal};
 use crate::global::{global_path, GlobalOptions};
 use crate::micad::{best_micad, micad, Micad};
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{Point2, Pose2, Real};
+use ics_core::watch::Watch;
 
 /// Options of [`navigate`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,6 +159,30 @@ pub fn navigate(
     goal: Pose2,
     opts: &NavigateOptions,
 ) -> Result<Navigation, RobotsError> {
+    navigate_watched(
+        polygon,
+        radius,
+        obstacles,
+        start,
+        goal,
+        opts,
+        &Watch::none(),
+    )
+}
+
+/// [`navigate`] reporting its progress to `watch` in thousandths: the
+/// global path's samples (out of the budget) up to 500, the path parameter
+/// followed from 500 to 1000. It stops with [`RobotsError::Cancelled`]
+/// when asked to (thesis §6.4).
+pub fn navigate_watched(
+    polygon: &ConvexPolygon,
+    radius: Real,
+    obstacles: &ObstacleSet,
+    start: Pose2,
+    goal: Pose2,
+    opts: &NavigateOptions,
+    watch: &Watch,
+) -> Result<Navigation, RobotsError> {
     for (name, p) in [("start", &start), ("goal", &goal)] {
         if !(p.theta.is_finite() && p.translation.iter().all(|v| v.is_finite())) {
             return Err(RobotsError::InvalidParameter(format!(
@@ -185,6 +210,7 @@ pub fn navigate(
         &goal,
         bounds,
         &opts.global,
+        &watch.with_progress(&|d, t| watch.report(500 * d / t.max(1), 1000)),
     )?;
     let t1 = t0.elapsed().as_secs_f64();
     let pp = PosePath::new(
@@ -196,9 +222,14 @@ pub fn navigate(
             .fold(0.0, Real::max),
     )?;
     let mut stats = ClearStats::default();
-    let following = follow(&m, &pp, &opts.follow, &mut |p| {
-        clear_step(&m, obstacles, p, &mut stats)
-    })?;
+    let following = follow_watched(
+        &m,
+        &pp,
+        &opts.follow,
+        &mut |p| clear_step(&m, obstacles, p, &mut stats),
+        &watch.with_progress(&|d, t| watch.report(500 + 500 * d / t.max(1), 1000)),
+    )?;
+    watch.report(1000, 1000);
     Ok(Navigation {
         micad: m,
         path,

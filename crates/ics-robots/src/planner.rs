@@ -12,6 +12,7 @@ use crate::obstacles::Scene;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::Pose2;
 use ics_core::math::{perp, wrap_angle, Point2, Real, Vector2};
+use ics_core::watch::Watch;
 use serde::{Deserialize, Serialize};
 
 /// Planner settings.
@@ -521,6 +522,21 @@ pub fn plan(
     goal: Pose2,
     opts: &PlanOptions,
 ) -> Result<RobotPlan, RobotsError> {
+    plan_watched(polygon, radius, start, goal, opts, &Watch::none())
+}
+
+/// [`plan`] reporting its progress to `watch` (the global planner's
+/// samples out of its budget, or the potential field's iterations out of
+/// `max_iterations`) and stopping with [`RobotsError::Cancelled`] when
+/// asked to (thesis §5.5, §6.4).
+pub fn plan_watched(
+    polygon: &ConvexPolygon,
+    radius: Real,
+    start: Pose2,
+    goal: Pose2,
+    opts: &PlanOptions,
+    watch: &Watch,
+) -> Result<RobotPlan, RobotsError> {
     for (name, p) in [("start", &start), ("goal", &goal)] {
         if !(p.theta.is_finite() && p.translation.iter().all(|v| v.is_finite())) {
             return Err(RobotsError::InvalidParameter(format!(
@@ -612,7 +628,16 @@ pub fn plan(
         let grow = 2.0 * radius + opts.epsilon * polygon.diameter();
         let set = ObstacleSet::new(opts.obstacles.clone());
         let bounds = crate::navigate::sampling_bounds(polygon, grow, &set, &start, &goal);
-        path = global_path(polygon, grow, &set, &start, &goal, bounds, &opts.global)?;
+        path = global_path(
+            polygon,
+            grow,
+            &set,
+            &start,
+            &goal,
+            bounds,
+            &opts.global,
+            watch,
+        )?;
         let mut levels = vec![caps.clone()];
         for k in 1..5 {
             let safety = opts.safety / (1 << (2 * k)) as Real;
@@ -674,6 +699,8 @@ pub fn plan(
         let mut rng = ics_core::rng::SplitMix64::new(7);
         loop {
             iterations += 1;
+            watch.check()?;
+            watch.report(iterations as u64, opts.max_iterations as u64);
             if iterations > opts.max_iterations {
                 return Err(RobotsError::NoPlan(format!(
                     "the potential field did not reach the goal in {} iterations",

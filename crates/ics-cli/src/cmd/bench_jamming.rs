@@ -1,6 +1,8 @@
 //! `ics bench jamming`: timings of the jamming computations (thesis ch. 7)
 //! against the targets of issue 16, as ratios within one run.
 
+use crate::outln;
+use crate::progress::Progress;
 use clap::Args;
 use ics_core::math::Real;
 use ics_friction::cases::unit_triangle;
@@ -16,6 +18,8 @@ pub struct JammingBench {
     /// Repetitions per measurement (the median is reported)
     #[arg(long, default_value_t = 7)]
     pub repeat: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -47,50 +51,60 @@ fn verdict(ok: bool) -> &'static str {
 /// Run the benchmark and print the table.
 pub fn jamming(a: JammingBench) -> anyhow::Result<()> {
     let r = a.repeat;
+    let bar = Progress::new(9, "bench jamming", a.quiet.quiet);
+    let mut done = 0;
+    let mut tick = || {
+        done += 1;
+        bar.set(done);
+    };
     let af = 20f64.to_radians();
-    println!(
+    outln!(
         "ics bench jamming: unit equilateral triangle, robots at the edge midpoints, α_f = 20°, median of {r} runs"
-    );
-    println!();
-    println!("| computation | time | target | |");
-    println!("|---|---|---|---|");
+    )?;
+    outln!()?;
+    outln!("| computation | time | target | |")?;
+    outln!("|---|---|---|---|")?;
     let closed = JammingProblem::new(&unit_triangle(0.0, af))?;
     let t_closed = time(r, 20_000, || {
         black_box(closed.range().expect("range"));
     });
-    println!(
+    outln!(
         "| range, closed form (r = 0), prepared setting | {:.2} µs | < 10 µs | {} |",
         t_closed * 1e6,
         verdict(t_closed < 10e-6)
-    );
+    )?;
+    tick();
     let quartic = JammingProblem::new(&unit_triangle(0.1, af))?;
     let t_quartic = time(r, 20_000, || {
         black_box(quartic.range().expect("range"));
     });
-    println!(
+    outln!(
         "| range, quartic (r = 0.1), prepared setting | {:.2} µs | < 10 µs | {} |",
         t_quartic * 1e6,
         verdict(t_quartic < 10e-6)
-    );
+    )?;
+    tick();
     let s0 = unit_triangle(0.0, af);
     let t_full = time(r, 2_000, || {
         black_box(jamming_range(&s0).expect("range"));
     });
-    println!(
+    outln!(
         "| range, closed form, from the setting (grasp check + ch. 5 cage) | {:.2} µs | | |",
         t_full * 1e6
-    );
+    )?;
+    tick();
     let lp = JammingProblem::new(&unit_triangle(0.0, af).with_force_ratio(2.0))?;
     let mut solves = 0;
     let t_lp = time(r, 50, || {
         let x = lp.range().expect("range");
         solves = x.bracket.map_or(0, |b| b.lp_solves);
     });
-    println!(
+    outln!(
         "| range, LP + bisection to 1e-6 rad (F/W = 2, 32-gon, with the inscribed bound: {solves} LPs) | {:.3} ms | < 5 ms | {} |",
         t_lp * 1e3,
         verdict(t_lp < 5e-3)
-    );
+    )?;
+    tick();
     let base = unit_triangle(0.0, af);
     let d = base.direction;
     let sweeps: [(&str, SweepParameter, Vec<Real>); 3] = [
@@ -116,33 +130,36 @@ pub fn jamming(a: JammingBench) -> anyhow::Result<()> {
             black_box(sweep(&base, *p, v).expect("sweep"));
         });
         worst = worst.max(t);
-        println!(
+        tick();
+        outln!(
             "| {label} | {:.1} ms | < 1 s | {} |",
             t * 1e3,
             verdict(t < 1.0)
-        );
+        )?;
     }
     let fs = FourRobotSetting::new(unit_triangle(0.0, 10f64.to_radians()), [0.2, 0.8]);
     let t_check = time(r, 5, || {
         black_box(four::check(&fs).expect("check"));
     });
-    println!(
+    outln!(
         "| four-robot check of one placement (with its largest friction angle) | {:.2} ms | | |",
         t_check * 1e3
-    );
+    )?;
+    tick();
     let t_search = time(r.min(3), 1, || {
         black_box(four::search(&fs.base, 8, 1.0).expect("search"));
     });
-    println!(
+    outln!(
         "| four-robot search, 8 × 8 placements | {:.1} ms | | |",
         t_search * 1e3
-    );
-    println!();
-    println!("thesis (§7.4): every example under one second on a 450 MHz PC.");
-    println!(
+    )?;
+    bar.finish();
+    outln!()?;
+    outln!("thesis (§7.4): every example under one second on a 450 MHz PC.")?;
+    outln!(
         "LP + bisection / closed form: {:.0}×; slowest sweep {:.1} ms.",
         t_lp / t_closed,
         worst * 1e3
-    );
+    )?;
     Ok(())
 }

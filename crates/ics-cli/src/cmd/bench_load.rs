@@ -16,6 +16,8 @@ pub struct LoadBench {
     /// Repetitions per measurement (the median is reported)
     #[arg(long, default_value_t = 3)]
     pub repeat: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -63,12 +65,22 @@ fn table(a: &LoadBench, dir: &std::path::Path) -> anyhow::Result<()> {
     outln!("| format | triangles | file size (MB) | load, wall (s) | load, CPU (s) | faces after merging | vertices |")?;
     outln!("|---|---|---|---|---|---|---|")?;
     let mut times = Vec::new();
-    for n in [n_small, n_big] {
+    // Progress in triangles loaded (writing a mesh counts as one load).
+    let sizes = [n_small, n_big];
+    let work: u64 = sizes
+        .iter()
+        .map(|&n| 12 * (n * n) as u64 * (2 * a.repeat as u64 + 1))
+        .sum();
+    let bar = crate::progress::Progress::new(work, "bench load (triangles)", a.quiet.quiet);
+    let mut done = 0u64;
+    for n in sizes {
         let (v, f) = ics_io::synth::tessellated_box(120.0, 80.0, 46.0, n);
         let stl = dir.join(format!("block-{n}.stl"));
         std::fs::write(&stl, ics_io::synth::binary_stl(&v, &f))?;
         let obj = dir.join(format!("block-{n}.obj"));
         std::fs::write(&obj, obj_text(&v, &f))?;
+        done += f.len() as u64;
+        bar.set(done);
         for (fmt, path) in [("binary STL", &stl), ("OBJ", &obj)] {
             let mut t = Vec::new();
             let mut cpu = Vec::new();
@@ -80,6 +92,8 @@ fn table(a: &LoadBench, dir: &std::path::Path) -> anyhow::Result<()> {
                 cpu.push(c.elapsed().as_secs_f64());
                 t.push(s.elapsed().as_secs_f64());
                 last = Some(p);
+                done += f.len() as u64;
+                bar.set(done);
             }
             let part = last.expect("at least one load");
             let solid = part.as_polyhedron().expect("a block is a polyhedron");
@@ -97,6 +111,7 @@ fn table(a: &LoadBench, dir: &std::path::Path) -> anyhow::Result<()> {
             times.push((fmt, f.len(), secs));
         }
     }
+    bar.finish();
     outln!()?;
     let big_stl = times[2];
     let small_stl = times[0];

@@ -20,6 +20,8 @@ pub struct OutputBench {
     /// Fixture lines to stream for the JSONL throughput
     #[arg(long, default_value_t = 1_000_000)]
     pub lines: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -56,7 +58,10 @@ pub fn run(a: OutputBench) -> anyhow::Result<()> {
     outln!("|---|---|---|---|---|---|")?;
     let (_, part) = ics_io::load_polyhedron("decahedron")?;
     let mut grasp_target = 0.0;
-    for (k, step) in [(5usize, 1.0), (7, 0.5)] {
+    // Progress in rows: two grasp rows, the JSONL row, the small results.
+    let bar = crate::progress::Progress::new(4, "bench output", a.quiet.quiet);
+    for (row, (k, step)) in [(5usize, 1.0), (7, 0.5)].into_iter().enumerate() {
+        bar.set(row as u64);
         let params = GripperParams {
             grid: k,
             heights: 10,
@@ -109,6 +114,7 @@ pub fn run(a: OutputBench) -> anyhow::Result<()> {
             100.0 * s / (s + c)
         )?;
     }
+    bar.set(2);
     // Fixtures: a stored set, streamed as JSONL until `lines` are written.
     let (_, tet) = ics_io::load_polyhedron("tetrahedron")?;
     let fp = ics_fixture::FixtureParams {
@@ -146,7 +152,9 @@ pub fn run(a: OutputBench) -> anyhow::Result<()> {
         100.0 * per_set / (per_set + compute)
     )?;
     // Commands with small results: the whole run against its serialization.
+    bar.set(3);
     small_results(a.repeat)?;
+    bar.finish();
     outln!()?;
     outln!(
         "targets: 5,404 grasps (scaled from the K = 7 row) written in {:.2} ms of CPU (< 10 ms: {}); JSONL {:.2} million fixtures per minute (>= 1: {})",

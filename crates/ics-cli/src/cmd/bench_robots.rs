@@ -19,6 +19,8 @@ pub struct RobotsBench {
     /// Obstacle edges of the cluttered scene
     #[arg(long, default_value_t = 1000)]
     pub edges: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 fn median(mut v: Vec<Real>) -> Real {
@@ -37,6 +39,15 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
     outln!()?;
     outln!("| polygon | robot radius | triples | with discs (double / triple) | time per triple (ms) |")?;
     outln!("|---|---|---|---|---|")?;
+    // Progress in runs: three polygons and two scenes, `repeat` runs each,
+    // then the cage bounds.
+    let bar =
+        crate::progress::Progress::new(5 * a.repeat as u64 + 1, "bench robots", a.quiet.quiet);
+    let mut runs = 0u64;
+    let mut ran = || {
+        runs += 1;
+        bar.set(runs);
+    };
     let mut rng = ics_core::rng::SplitMix64::new(10);
     let ten = {
         let mut ang: Vec<Real> = (0..10)
@@ -69,6 +80,7 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
             let t = Instant::now();
             last = all_micads(&poly, r);
             times.push(t.elapsed().as_secs_f64());
+            ran();
         }
         let n = last.len();
         let double = last
@@ -104,6 +116,7 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
                 .map_err(|e| anyhow::anyhow!("{label}: {e}"))?;
             times.push(t.elapsed().as_secs_f64());
             last = Some(nav);
+            ran();
         }
         let nav = last.expect("at least one run");
         let t = median(times);
@@ -122,7 +135,9 @@ pub fn robots(a: RobotsBench) -> anyhow::Result<()> {
             t / base
         )?;
     }
-    cage_bound(a.repeat)
+    let r = cage_bound(a.repeat);
+    bar.finish();
+    r
 }
 
 /// The ch. 5 cage bound (the largest distance any polygon point can move

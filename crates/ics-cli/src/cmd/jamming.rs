@@ -104,6 +104,8 @@ struct FourArgs {
     /// Pose `x,y,θ` (θ in radians) at which the plan leaves the polygon immobilized
     #[arg(long, default_value = "0,0,0", allow_hyphen_values = true)]
     pose: String,
+    #[command(flatten)]
+    quiet: crate::opts::QuietOpt,
 }
 
 /// Dispatch.
@@ -356,8 +358,23 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
         }
     }
     let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
-    let report = FourRobotReport::compute(&name, &s, pushers, a.grid, a.start_fraction, pose)
-        .map_err(user)?;
+    let bar = crate::progress::Progress::new(
+        (a.grid * a.grid) as u64,
+        "four-robot placements",
+        a.quiet.quiet,
+    );
+    let report_to = |d: u64, t: u64| bar.report(d, t);
+    let report = FourRobotReport::compute_watched(
+        &name,
+        &s,
+        pushers,
+        a.grid,
+        a.start_fraction,
+        pose,
+        &ics_core::watch::Watch::new(&report_to, None),
+    )
+    .map_err(user)?;
+    bar.finish();
     if let Some(dir) = dir {
         if let (Some(c), Some(p)) = (report.chosen(), &report.plan) {
             let title = format!("{name}: four-robot push grasp, edges {:?}", s.edges);

@@ -257,7 +257,7 @@ pub fn run_cmd(a: SimulateArgs) -> anyhow::Result<()> {
         ..Default::default()
     };
     let total = if a.replay.is_some() { 1 } else { a.samples };
-    let bar = Progress::new(total as u64, "runs", a.quiet || a.json);
+    let bar = Progress::new(total as u64, "runs", a.quiet);
     let report = run(kind, &loaded, &o, &|n, _| bar.set(n as u64));
     bar.finish();
     if let Some(d) = svg {

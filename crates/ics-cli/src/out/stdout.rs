@@ -14,12 +14,13 @@ pub fn stdout_error(e: io::Error) -> anyhow::Error {
     anyhow::anyhow!("cannot write to stdout: {e}")
 }
 
-/// Write text to stdout (flushed).
+/// Write text to stdout (flushed), with any progress bar hidden meanwhile.
 pub fn write_stdout(s: &str) -> anyhow::Result<()> {
-    let mut out = io::stdout().lock();
-    out.write_all(s.as_bytes())
-        .and_then(|_| out.flush())
-        .map_err(stdout_error)
+    crate::progress::suspend(|| {
+        let mut out = io::stdout().lock();
+        out.write_all(s.as_bytes()).and_then(|_| out.flush())
+    })
+    .map_err(stdout_error)
 }
 
 /// Print a result as the documented JSON document

@@ -13,10 +13,10 @@ mod robots_ch6;
 mod simulate;
 mod viewer;
 
+use crate::progress::Progress;
 use crate::report::Report;
 use clap::Args;
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// Arguments of `ics demo`.
 #[derive(Args, Debug)]
@@ -45,13 +45,13 @@ pub fn run(a: DemoArgs) -> anyhow::Result<()> {
         ("physics checks", simulate::section),
         ("viewer", viewer::section),
     ];
-    for (name, f) in sections {
-        let t = Instant::now();
+    let bar = Progress::new(sections.len() as u64, "demo", a.quiet);
+    for (k, (name, f)) in sections.into_iter().enumerate() {
+        bar.set_label(&format!("demo: {name}"));
+        bar.set(k as u64);
         f(&mut report)?;
-        if !a.quiet {
-            eprintln!("demo: {name} done in {:.2} s", t.elapsed().as_secs_f64());
-        }
     }
+    bar.finish();
     let path = report.finish()?;
     println!("wrote {}", path.join("index.html").display());
     Ok(())

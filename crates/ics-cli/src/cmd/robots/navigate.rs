@@ -1,12 +1,15 @@
 //! `ics robots navigate` (thesis §6.4).
 
 use super::{load, load_obstacles, parse_edges, parse_pose, user};
+use crate::opts::QuietOpt;
 use crate::out::OutDir;
+use crate::progress::Progress;
 use crate::{bad_input, outln};
 use clap::Args;
 use ics_core::math::Real;
+use ics_core::watch::Watch;
 use ics_robots::clearance::ObstacleSet;
-use ics_robots::navigate::{navigate, NavigateOptions};
+use ics_robots::navigate::{navigate_watched, NavigateOptions};
 use ics_robots::report::NavigationReport;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -46,6 +49,8 @@ pub struct NavigateArgs {
     /// Write navigation.svg and micads.svg into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
+    #[command(flatten)]
+    pub quiet: QuietOpt,
 }
 
 pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
@@ -70,7 +75,19 @@ pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
     opts.global.max_samples = a.max_samples;
     let t0 = Instant::now();
     let set = ObstacleSet::new(obstacles.clone());
-    let nav = navigate(&poly, a.robot_radius, &set, start, goal, &opts).map_err(user)?;
+    let bar = Progress::new(1000, "navigation (path, then following)", a.quiet.quiet);
+    let report_to = |d: u64, t: u64| bar.report(d, t);
+    let nav = navigate_watched(
+        &poly,
+        a.robot_radius,
+        &set,
+        start,
+        goal,
+        &opts,
+        &Watch::new(&report_to, None),
+    )
+    .map_err(user)?;
+    bar.finish();
     let report = NavigationReport::navigation(
         &name,
         &nav,

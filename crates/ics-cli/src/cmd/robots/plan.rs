@@ -5,8 +5,10 @@ use super::{load, load_obstacles, parse_edges, parse_pose, user};
 use crate::bad_input;
 use crate::out::OutDir;
 use crate::outln;
+use crate::progress::Progress;
 use clap::Args;
 use ics_core::math::Real;
+use ics_core::watch::Watch;
 use ics_robots::motion::Motion;
 use ics_robots::report::PlanReport;
 use ics_robots::{ObstaclePlanner, PlanOptions};
@@ -48,6 +50,8 @@ pub struct PlanArgs {
     /// Write plan.svg (Figs. 5.12–5.13) into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 pub fn run(a: PlanArgs) -> anyhow::Result<()> {
@@ -82,7 +86,18 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
         ..Default::default()
     };
     let t0 = Instant::now();
-    let p = ics_robots::plan(&poly, a.robot_radius, start, goal, &opts).map_err(user)?;
+    let bar = Progress::new(1, "robot plan", a.quiet.quiet);
+    let report_to = |d: u64, t: u64| bar.report(d, t);
+    let p = ics_robots::plan_watched(
+        &poly,
+        a.robot_radius,
+        start,
+        goal,
+        &opts,
+        &Watch::new(&report_to, None),
+    )
+    .map_err(user)?;
+    bar.finish();
     let secs = t0.elapsed().as_secs_f64();
     let report = PlanReport::new(&name, &p, obstacles.len(), secs);
     if let Some(dir) = svg {
