@@ -443,6 +443,14 @@ pub struct FourRobotSearch {
     pub max_friction_angle: Real,
 }
 
+/// Placements per side of the foot searched by default (thesis §7.5:
+/// `ics jamming four-robots --grid`, the Python module's `grid=`).
+pub const DEFAULT_GRID: usize = 8;
+
+/// Default start opening of the pushers, as a fraction of the four-robot
+/// cage opening (§7.5: the whole opening).
+pub const DEFAULT_START_FRACTION: Real = 1.0;
+
 /// Check every placement of [`placement_grid`] (`n` per side; thesis §7.5).
 pub fn search(
     base: &JammingSetting,

@@ -11,6 +11,10 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
+/// Points of a sweep by default (thesis §7.4, Figs. 7.10–7.12:
+/// `ics jamming --sweep --steps`, the Python module's `steps=`).
+pub const DEFAULT_STEPS: usize = 200;
+
 /// What a sweep varies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "kebab-case")]

@@ -82,7 +82,7 @@ struct RangeArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "B")]
     to: Option<Real>,
     /// Sweep points
-    #[arg(long, default_value_t = 200, value_name = "N")]
+    #[arg(long, default_value_t = ics_friction::sweep::DEFAULT_STEPS, value_name = "N")]
     steps: usize,
     #[command(flatten)]
     quiet: crate::opts::QuietOpt,
@@ -96,10 +96,10 @@ struct FourArgs {
     #[arg(long, value_name = "t1,t2")]
     pushers: Option<String>,
     /// Placements searched per side of the foot
-    #[arg(long, default_value_t = 8, value_name = "N")]
+    #[arg(long, default_value_t = ics_friction::four::DEFAULT_GRID, value_name = "N")]
     grid: usize,
     /// Start opening of the pushers as a fraction of the four-robot cage opening, in (0, 1]
-    #[arg(long, default_value_t = 1.0, value_name = "f")]
+    #[arg(long, default_value_t = ics_friction::four::DEFAULT_START_FRACTION, value_name = "f")]
     start_fraction: Real,
     /// Pose `x,y,θ` (θ in radians) at which the plan leaves the polygon immobilized
     #[arg(long, default_value = "0,0,0", allow_hyphen_values = true)]
