@@ -117,6 +117,41 @@ fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
             vec!["bench", "robots", "--repeat", "1", "--edges", "8"],
             "bench robots",
         ),
+        (
+            vec![
+                "bench",
+                "manipulate",
+                "--grids",
+                "3",
+                "--heights",
+                "3",
+                "--parts",
+                "tetrahedron",
+                "--models",
+                "thesis",
+                "--samples",
+                "5",
+            ],
+            "bench manipulate",
+        ),
+        (
+            vec![
+                "bench",
+                "fixture",
+                "--max-grid",
+                "3",
+                "--heights",
+                "2",
+                "--skip-old",
+                "--block-max-grid",
+                "0",
+                "--shard-grid",
+                "0",
+                "--project-grid",
+                "0",
+            ],
+            "tetrahedron K = 3",
+        ),
     ]
 }
 

@@ -56,6 +56,8 @@ pub struct FixtureBench {
     /// Shards actually run (one thread each) to measure the cost per estimated candidate
     #[arg(long, default_value_t = 3)]
     pub project_sample: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 /// Arguments of `ics bench pose`.
@@ -98,12 +100,21 @@ struct Timed {
     first: Option<f64>,
 }
 
+/// A progress bar for one enumeration: its label, and `--quiet`.
+#[derive(Clone, Copy)]
+struct Show<'a> {
+    label: &'a str,
+    quiet: bool,
+}
+
 fn enumerate(
     part: &ConvexPolyhedron,
     p: &FixtureParams,
     reductions: bool,
     shard: Shard,
+    show: Option<Show>,
 ) -> anyhow::Result<Timed> {
+    let bar = show.map(|s| crate::progress::Progress::new(1, s.label, s.quiet));
     let opts = SearchOptions {
         types: TypeSelection::Both,
         pruning: Pruning::Full,
@@ -134,8 +145,13 @@ fn enumerate(
                 n2 += 1
             }
         },
-        &|_, _| {},
+        &|done, total| {
+            if let Some(b) = &bar {
+                b.report(done, total.max(1));
+            }
+        },
     )?;
+    drop(bar);
     Ok(Timed {
         counts: o.counts,
         by_type: (n1, n2),
@@ -244,11 +260,16 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
     outln!("|---|---|---|---|---|---|---|---|")?;
     for &k in &grids {
         let p = tet_params(k);
-        let new = enumerate(&part, &p, true, Shard::WHOLE)?;
+        let label = format!("tetrahedron K = {k}");
+        let show = Some(Show {
+            label: &label,
+            quiet: a.quiet.quiet,
+        });
+        let new = enumerate(&part, &p, true, Shard::WHOLE, show)?;
         let old = if a.skip_old {
             None
         } else {
-            Some(enumerate(&part, &p, false, Shard::WHOLE)?)
+            Some(enumerate(&part, &p, false, Shard::WHOLE, show)?)
         };
         if let Some(o) = &old {
             if o.counts.fixtures != new.counts.fixtures {
@@ -292,9 +313,14 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
         outln!("|---|---|---|---|---|---|---|---|---|---|---|")?;
         for k in 3..=a.block_max_grid {
             let p = block_params(k);
-            let new = enumerate(&block, &p, true, Shard::WHOLE)?;
+            let label = format!("block K = {k}");
+            let show = Some(Show {
+                label: &label,
+                quiet: a.quiet.quiet,
+            });
+            let new = enumerate(&block, &p, true, Shard::WHOLE, show)?;
             let old = if k <= a.block_old_grid {
-                Some(enumerate(&block, &p, false, Shard::WHOLE)?)
+                Some(enumerate(&block, &p, false, Shard::WHOLE, show)?)
             } else {
                 None
             };
@@ -326,10 +352,16 @@ pub fn fixture(a: FixtureBench) -> anyhow::Result<()> {
         }
     }
     if a.shard_grid > 0 {
-        shards(&block, a.shard_grid)?;
+        shards(&block, a.shard_grid, a.quiet.quiet)?;
     }
     if a.project_grid > 0 {
-        project(&block, a.project_grid, a.project_shards, a.project_sample)?;
+        project(
+            &block,
+            a.project_grid,
+            a.project_shards,
+            a.project_sample,
+            a.quiet.quiet,
+        )?;
     }
     Ok(())
 }
@@ -341,19 +373,28 @@ fn on_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> anyhow::Result
 }
 
 /// 1 against 2 local shards of the block, one thread per shard.
-fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
+fn shards(block: &ConvexPolyhedron, k: usize, quiet: bool) -> anyhow::Result<()> {
     let p = block_params(k);
-    let one = on_threads(1, || enumerate(block, &p, true, Shard::WHOLE))??;
+    let show = |label| Some(Show { label, quiet });
+    let one = on_threads(1, || {
+        enumerate(block, &p, true, Shard::WHOLE, show("1 shard"))
+    })??;
     let t = Instant::now();
     let (a, b) = std::thread::scope(|s| {
         let h0 = s.spawn(|| {
             on_threads(1, || {
-                enumerate(block, &p, true, Shard { index: 0, count: 2 })
+                enumerate(
+                    block,
+                    &p,
+                    true,
+                    Shard { index: 0, count: 2 },
+                    show("2 shards (shard 0)"),
+                )
             })
         });
         let h1 = s.spawn(|| {
             on_threads(1, || {
-                enumerate(block, &p, true, Shard { index: 1, count: 2 })
+                enumerate(block, &p, true, Shard { index: 1, count: 2 }, None)
             })
         });
         (h0.join(), h1.join())
@@ -395,7 +436,13 @@ fn shards(block: &ConvexPolyhedron, k: usize) -> anyhow::Result<()> {
 /// Project the wall time of the block at grid `k` on `n` cores: run
 /// `sample` of the `n` shards (one thread each), measure seconds per
 /// estimated candidate, and apply it to every shard's estimate.
-fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyhow::Result<()> {
+fn project(
+    block: &ConvexPolyhedron,
+    k: usize,
+    n: usize,
+    sample: usize,
+    quiet: bool,
+) -> anyhow::Result<()> {
     let p = block_params(k);
     let opts = SearchOptions {
         types: TypeSelection::Both,
@@ -419,7 +466,12 @@ fn project(block: &ConvexPolyhedron, k: usize, n: usize, sample: usize) -> anyho
     for j in 0..sample {
         let i = j * n / sample;
         let shard = Shard { index: i, count: n };
-        let r = on_threads(1, || enumerate(block, &p, true, shard))??;
+        let label = format!("projection: shard {i}/{n}");
+        let show = Some(Show {
+            label: &label,
+            quiet,
+        });
+        let r = on_threads(1, || enumerate(block, &p, true, shard, show))??;
         rates.push(r.secs / loads[i].max(1) as f64);
         rows.push((
             i,

@@ -38,6 +38,8 @@ pub struct ManipulateBench {
     /// Repetitions of the dominance build (the median is reported)
     #[arg(long, default_value_t = 5)]
     pub repeat: usize,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 /// A model of the table.
@@ -137,6 +139,13 @@ pub fn manipulate(a: ManipulateBench) -> anyhow::Result<()> {
     outln!("| thesis tetrahedron (§4.4.3, SPARCstation 10) | 5 | discrete | 33,868 | 1,247,374 | 156 (+ 13 ICS) | not reported | plans of 4, 39 and 72 steps (§4.4.3, §4.6.4) | |")?;
     let mut worst_best: Option<(f64, String)> = None;
     let mut slowest_k5: Option<(f64, String)> = None;
+    // Progress in table rows (graph builds).
+    let bar = crate::progress::Progress::new(
+        (parts.len() * grids.len() * models.len()) as u64,
+        "bench manipulate (rows)",
+        a.quiet.quiet,
+    );
+    let mut rows = 0u64;
     for (name, part) in &parts {
         for &k in &grids {
             let p = GripperParams {
@@ -150,6 +159,8 @@ pub fn manipulate(a: ManipulateBench) -> anyhow::Result<()> {
                 let build = t.elapsed().as_secs_f64();
                 let r = planning.reach(a.samples, 1);
                 row(name, k, m.label, &r, build)?;
+                rows += 1;
+                bar.set(rows);
                 if m.options.planner == Planner::Icsu && m.options.ics == IcsModel::Exact {
                     if k == *grids.iter().max().expect("grids") {
                         let bad = worst_best.as_ref().is_none_or(|w| r.fraction < w.0);
@@ -164,6 +175,7 @@ pub fn manipulate(a: ManipulateBench) -> anyhow::Result<()> {
             }
         }
     }
+    bar.finish();
     outln!()?;
     if let Some((f, w)) = worst_best {
         outln!(
