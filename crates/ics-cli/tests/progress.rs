@@ -152,6 +152,10 @@ fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
             ],
             "tetrahedron K = 3",
         ),
+        (
+            vec!["bench", "pose", "--instances", "20", "--timed", "100"],
+            "homotopy reference",
+        ),
     ]
 }
 

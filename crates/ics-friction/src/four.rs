@@ -487,6 +487,7 @@ pub fn search_watched(
         };
         placements.push(check(&s)?);
     }
+    watch.report(total, total);
     let jam_free: Vec<usize> = (0..placements.len())
         .filter(|&i| placements[i].jam_free)
         .collect();

@@ -457,7 +457,7 @@ fn search_watched_reports_placements_and_cancels() {
         ics_friction::four::search_watched(&s.base, 3, 1.0, &Watch::new(&report, None)).unwrap();
     assert_eq!(w, ics_friction::four::search(&s.base, 3, 1.0).unwrap());
     let seen = seen.into_inner().unwrap();
-    assert_eq!(seen, (0..9).map(|k| (k, 9)).collect::<Vec<_>>());
+    assert_eq!(seen, (0..=9).map(|k| (k, 9)).collect::<Vec<_>>());
     let stop = AtomicBool::new(true);
     let r = ics_friction::four::search_watched(&s.base, 3, 1.0, &Watch::cancellable(&stop));
     assert_eq!(r.err(), Some(ics_friction::FrictionError::Cancelled));

@@ -72,6 +72,8 @@ pub struct PoseBench {
     /// Also run PHCpack (`phc -b`) on the first 100 instances
     #[arg(long)]
     pub phc: bool,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 fn threads() -> usize {
@@ -548,9 +550,16 @@ pub fn pose(a: PoseBench) -> anyhow::Result<()> {
     )?;
     // 2. Completeness against the tight homotopy reference.
     let t = Instant::now();
+    let bar = crate::progress::Progress::new(
+        a.instances as u64,
+        "homotopy reference (instances)",
+        a.quiet.quiet,
+    );
+    let done = std::sync::atomic::AtomicU64::new(0);
     let rows: Vec<(usize, usize, usize, usize, bool, usize)> = (0..a.instances as u64)
         .into_par_iter()
         .map(|s| {
+            bar.set(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
             let (p, _, _, delta) = planted_problem(s);
             let eig = solve_pose(&p);
             let r = reference_solutions(&p, 3);
@@ -575,6 +584,7 @@ pub fn pose(a: PoseBench) -> anyhow::Result<()> {
             )
         })
         .collect();
+    bar.finish();
     let hom = t.elapsed().as_secs_f64() * threads() as f64 / a.instances as f64;
     let complete = rows.iter().filter(|r| r.0 == 8).count();
     let missed: usize = rows.iter().map(|r| r.1).sum();
