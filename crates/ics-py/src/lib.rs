@@ -13,6 +13,7 @@ mod errors;
 mod fixture;
 mod friction;
 mod gripper;
+mod manipulate;
 mod mobility;
 mod part;
 mod record;
@@ -34,6 +35,7 @@ fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
     let v = serde_json::json!({
         "gripper": record::value_of(&ics_gripper::GripperParams::default())?,
         "fixture": fixture,
+        "manipulate": record::value_of(&ics_gripper::ManipulationOptions::default())?,
         "robots_plan": {"safety": plan.safety, "planner": plan.obstacle_planner.to_string()},
         "robots_navigate": {
             "epsilon": nav.epsilon,
@@ -58,6 +60,7 @@ fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     part::register(m)?;
     mobility::register(m)?;
     gripper::register(m)?;
+    manipulate::register(m)?;
     fixture::register(m)?;
     robots::register(m)?;
     friction::register(m)?;

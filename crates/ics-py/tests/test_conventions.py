@@ -86,6 +86,11 @@ def test_defaults_are_the_library_defaults_and_the_stubs_say_so():
     for f in ("grasps", "capture_graph", "plan"):
         d = stub_defaults(PKG / "__init__.pyi", f)
         assert {k: d[k] for k in gripper} == gripper, f
+    manipulate = ics.DEFAULTS["manipulate"]
+    assert manipulate == {"planner": "icsu", "ics": "exact", "margin": 0.1, "cages": True}
+    for f in ("capture_graph", "plan"):
+        d = stub_defaults(PKG / "__init__.pyi", f)
+        assert {k: d[k] for k in manipulate} == manipulate, f
     d = stub_defaults(PKG / "__init__.pyi", "grasps")
     assert d["pruning"] == ics.DEFAULTS["pruning"]
     fixture = ics.DEFAULTS["fixture"]

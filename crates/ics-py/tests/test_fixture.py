@@ -1,6 +1,8 @@
 """fixtures(): a stream equal to `ics fixture`; count_fixtures(); bounded memory."""
 
+import io
 import json
+import pathlib
 import resource
 import time
 
@@ -8,7 +10,7 @@ import numpy as np
 import pytest
 
 import inescapable as ics
-from conftest import cli_error
+from conftest import assert_same_document, cli_error, without_seconds_line
 
 SMALL = dict(grid=2, heights=3)
 SMALL_ARGS = ["--grid", "2", "--heights", "3"]
@@ -39,10 +41,100 @@ def test_stream_equals_the_cli(small_cli):
     assert json.loads(stream.part.to_json()) == small_cli["part"]
 
 
-def test_count_fixtures_equals_count_only(cli_json):
+def test_count_fixtures_equals_count_only(cli, cli_json):
     doc = cli_json("fixture", "tetrahedron", *SMALL_ARGS, "--type", "II", "--count-only", "--quiet")
     r = ics.count_fixtures("tetrahedron", type="II", **SMALL)
     assert r.counts.to_dict() == doc["counts"]
+    assert r.listed == "none" and "fixtures" not in r.keys() and r.command == "fixture"
+    out = cli("fixture", "tetrahedron", *SMALL_ARGS, "--type", "II", "--count-only", "--json", "--quiet").stdout
+    assert_same_document(r.to_json(), out)
+
+
+@pytest.mark.parametrize(
+    "kw,flags",
+    [
+        ({}, []),
+        ({"pruning": "none"}, ["--pruning", "none"]),
+        ({"reductions": False, "table_counts": True}, ["--no-reductions", "--table-counts"]),
+    ],
+)
+def test_count_fixtures_options_equal_the_cli(cli, kw, flags):
+    out = cli("fixture", "tetrahedron", *SMALL_ARGS, *flags, "--count-only", "--json", "--quiet").stdout
+    assert_same_document(ics.count_fixtures("tetrahedron", **SMALL, **kw).to_json(), out)
+
+
+def test_fixture_lines_equal_the_cli_jsonl(cli, tmp_path):
+    path = tmp_path / "f.jsonl"
+    cli("fixture", "tetrahedron", *SMALL_ARGS, "--jsonl", path, "--quiet")
+    want = path.read_text().splitlines()
+    stream = ics.fixtures("tetrahedron", **SMALL)
+    got = [f.to_json() for f in stream]
+    assert len(got) == len(want) > 0
+    assert got == want
+    assert json.loads(stream.search.to_json()) == {
+        "reductions": True, "shard": {"index": 0, "count": 1}, "complete": True, "stopped": None,
+        "units_done": stream.search.units_total, "units_total": stream.search.units_total,
+        "estimated_candidates": stream.search.estimated_candidates,
+    }
+    # A fixture's attributes are its JSON keys (docs/json.md, "Each fixture").
+    f = next(iter(ics.fixtures("tetrahedron", **SMALL)))
+    assert sorted(f.keys()) == sorted(json.loads(want[0]).keys())
+    assert f.type in ("I", "II") and f.plate_gap > 0 and f.residual >= 0
+
+
+def test_collect_equals_the_cli_document(cli):
+    out = cli("fixture", "tetrahedron", *SMALL_ARGS, "--json", "--quiet").stdout
+    r = ics.fixtures("tetrahedron", **SMALL).collect()
+    assert r.command == "fixture" and r.listed == "all"
+    assert len(r.fixtures) == r.counts.fixtures > 0
+    assert_same_document(r.to_json(), out)
+
+
+def test_write_json_streams_the_cli_document(cli):
+    out = cli("fixture", "tetrahedron", *SMALL_ARGS, "--type", "I", "--json", "--quiet").stdout
+    buf = io.StringIO()
+    stream = ics.fixtures("tetrahedron", type="I", **SMALL)
+    n = stream.write_json(buf)
+    assert n == stream.counts.fixtures > 0
+    assert_same_document(buf.getvalue(), out)
+    # Consumed: neither can run again.
+    with pytest.raises(RuntimeError, match="fresh stream"):
+        stream.write_json(io.StringIO())
+    s2 = ics.fixtures("tetrahedron", **SMALL)
+    next(s2)
+    with pytest.raises(RuntimeError, match="1 fixtures were already taken"):
+        s2.collect()
+
+
+def test_write_json_passes_on_the_file_error():
+    class Full(io.StringIO):
+        def write(self, s):
+            raise OSError(28, "No space left on device")
+
+    stream = ics.fixtures("tetrahedron", **SMALL)
+    with pytest.raises(OSError, match="No space left"):
+        stream.write_json(Full())
+    assert next(stream, None) is None
+
+
+def test_write_json_holds_no_fixture_in_memory():
+    # Streamed straight into the file: the first bytes are written (the
+    # head flushed) while the worker still has work ahead of it.
+    seen = []
+
+    class Probe(io.StringIO):
+        def write(self, s):
+            seen.append((len(s), stream.work))
+            if len(seen) == 2:
+                raise KeyboardInterrupt  # stop after the first block of fixtures
+            return super().write(s)
+
+    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=4)
+    with pytest.raises(KeyboardInterrupt):
+        stream.write_json(Probe())
+    (n0, _), (n1, (done, total)) = seen
+    assert n0 > 0 and n1 > 10_000
+    assert done < total, "the whole enumeration ran before the document was written"
 
 
 def test_stream_does_not_hold_all_results():

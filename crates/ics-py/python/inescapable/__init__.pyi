@@ -130,46 +130,70 @@ def grasps(
     progress: Optional[Progress] = None,
 ) -> GraspReport: ...
 
-class ManipulationPlan:
-    graph: "CaptureGraph"
-    start: int
-    goal: int
-    path: Optional[list[int]]
-    steps: Optional[int]
-
 Config = Union[int, Tuple[float, float, float]]
+"""An endpoint: a node id (`--from node:ID`) or an (x, y, θ) configuration (`--from x,y,θ`)."""
 
-class CaptureGraph(_Result):
+class ManipulationReport(_Document):
+    """`ics manipulate --json` (docs/json.md): the library's ManipulationReport."""
+    part: Record
+    gripper: Record
+    model: Record
+    from_: Record
+    """`from` of the JSON (`getattr(report, "from")` works too)."""
+    to: Record
+    steps: list[Record]
+    counts: Record
+    seconds: float
+    path: list[int]
+    """The nodes of the steps, start first."""
+    moves: int
+    """`counts.moves`."""
+
+class Planning(_Result):
+    """A built in-hand manipulation planner (ICSU or discrete); `gripper`, `model`, `counts`,
+    `grasp_seconds`, `graph_seconds`."""
     node_count: int
     edge_count: int
     part_name: str
     def __len__(self) -> int: ...
+    def plan(self, start: Config, goal: Config, *, bottom_face: Optional[int] = None) -> ManipulationReport: ...
+    def resolve(self, endpoint: Config, *, bottom_face: Optional[int] = None) -> int: ...
+    def is_configuration(self, n: int) -> bool: ...
     def config(self, n: int) -> Record: ...
-    def delta0(self, n: int) -> float: ...
-    def delta_star(self, n: int) -> float: ...
-    def pins(self, n: int) -> list[list[int]]: ...
     def successors(self, n: int) -> list[int]: ...
     def distances(self, n: int) -> list[Optional[int]]: ...
-    def nearest(self, x: float, y: float, theta: float, bottom_face: Optional[int] = None) -> Optional[int]: ...
     def shortest_path(self, start: int, goal: int) -> Optional[list[int]]: ...
-    def plan(self, start: Config, goal: Config, *, bottom_face: Optional[int] = None) -> ManipulationPlan: ...
+    def pins(self, n: int) -> list[list[int]]:
+        """Discrete planner only."""
+    def delta0(self, n: int) -> float:
+        """Discrete planner only."""
+    def delta_star(self, n: int) -> float:
+        """Discrete planner only."""
 
 def capture_graph(
     part: PartLike,
     *,
+    planner: str = "icsu",
+    ics: str = "exact",
+    margin: float = 0.1,
+    cages: bool = True,
     grid: int = 5,
     heights: int = 10,
     pitch: float = 1.0,
     height_step: float = 1.0,
     pin_radius: float = 0.25,
     progress: Optional[Progress] = None,
-) -> CaptureGraph: ...
+) -> Planning: ...
 
 def plan(
     part: PartLike,
     start: Config,
     goal: Config,
     *,
+    planner: str = "icsu",
+    ics: str = "exact",
+    margin: float = 0.1,
+    cages: bool = True,
     bottom_face: Optional[int] = None,
     grid: int = 5,
     heights: int = 10,
@@ -177,20 +201,41 @@ def plan(
     height_step: float = 1.0,
     pin_radius: float = 0.25,
     progress: Optional[Progress] = None,
-) -> ManipulationPlan: ...
+) -> ManipulationReport:
+    """`ics manipulate --json`; raises NoPlanError when there is no plan (exit code 3)."""
 
 class Fixture(_Result):
+    """One line of `ics fixture --jsonl` (docs/json.md, "Each fixture"); `to_json()` is that line."""
+    type: str
     faces: list[int]
     locators: list[Record]
+    physical_heights: list[int]
     locator_centers: npt.NDArray[np.float64]
     plate_separation: float
+    plate_gap: float
+    plate_levels: npt.NDArray[np.float64]
     pose: Record
     contacts: npt.NDArray[np.float64]
     equilibrium_weights: npt.NDArray[np.float64]
     immobility_margin: float
     stable: bool
+    residual: float
+    def to_json(self) -> str: ...
+
+class FixtureReport(_Document):
+    """`ics fixture --json` (from FixtureStream.collect()) or `--count-only --json` (count_fixtures)."""
+    part: Record
+    fixture: Record
+    pruning: str
+    listed: str
+    fixtures: list[Record]
+    """Absent from count_fixtures(...)."""
+    search: Record
+    counts: Record
+    seconds: float
 
 class FixtureStream(Iterator[Fixture]):
+    search: Optional[Record]
     counts: Optional[Record]
     seconds: Optional[float]
     yielded: int
@@ -198,9 +243,15 @@ class FixtureStream(Iterator[Fixture]):
     part: Record
     fixture: Record
     pruning: str
+    reductions: bool
+    listed: str
     def __iter__(self) -> "FixtureStream": ...
     def __next__(self) -> Fixture: ...
     def close(self) -> None: ...
+    def collect(self) -> FixtureReport:
+        """All fixtures in memory: `.to_json()` is `ics fixture --json`. Only on a fresh stream."""
+    def write_json(self, file: Any) -> int:
+        """Stream `ics fixture --json`'s document into a text file (`write(str)`); only on a fresh stream."""
     def __enter__(self) -> "FixtureStream": ...
     def __exit__(self, *args: Any) -> bool: ...
 
@@ -214,6 +265,8 @@ def fixtures(
     locator_radius: float = 0.25,
     type: str = "both",
     pruning: str = "full",
+    reductions: bool = True,
+    table_counts: bool = False,
     progress: Optional[Progress] = None,
     buffer: int = 256,
 ) -> FixtureStream: ...
@@ -228,8 +281,10 @@ def count_fixtures(
     locator_radius: float = 0.25,
     type: str = "both",
     pruning: str = "full",
+    reductions: bool = True,
+    table_counts: bool = False,
     progress: Optional[Progress] = None,
-) -> Record: ...
+) -> FixtureReport: ...
 
 class MobilityReport(_Document):
     file: str
