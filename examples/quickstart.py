@@ -1,5 +1,6 @@
 """Quick start: grasps of the 10-face part, one grasp's inescapable region,
-a mesh built with numpy, three disc robots and jamming under friction.
+a mesh built with numpy, an in-hand manipulation plan, modular fixtures,
+three disc robots and jamming under friction.
 Run: python examples/quickstart.py"""
 
 import json
@@ -22,6 +23,17 @@ hull = [[0, 2, 6, 4], [1, 5, 7, 3], [0, 4, 5, 1], [2, 3, 7, 6], [0, 1, 3, 2], [4
 box = ics.Part.from_arrays(v, hull, name="box")
 print(f"box: {ics.grasps(box, grid=5).counts.grasps} grasps")
 
+# In-hand manipulation (ch. 4): the ICSU planner (§4.5), as `ics manipulate`;
+# endpoints are node ids or (x, y, θ) configurations.
+hand = ics.plan("tetrahedron", 0, 40, grid=4, heights=6)
+print(f"in-hand plan: {hand.moves} moves, {hand.counts.nodes} nodes, first pins {hand.steps[0].pins}")
+
+# Modular fixtures (ch. 3), streamed: each one is a line of `ics fixture --jsonl`.
+with ics.fixtures("tetrahedron", grid=2, heights=3) as stream:
+    first = next(stream)
+    print(f"first fixture: faces {first.faces}, margin {first.immobility_margin:.4f}")
+assert json.loads(first.to_json())["faces"] == list(first.faces)
+
 # Three disc robots (ch. 5-6): a cage, a plan, capture discs.
 cage = ics.robots.grasp("triangle", robot_radius=31)
 plan = ics.robots.plan("triangle", robot_radius=31, start=(0, 0, 0), goal=(300, 100, 1.2))
@@ -36,6 +48,7 @@ try:
 except ics.NoPlanError as e:  # no jam-free placement: the CLI's exit code 3
     print(f"four robots: {e}")
 
-# to_json() is exactly what `ics robots plan ... --json` prints.
+# to_json() is exactly what `ics robots plan ... --json` (`ics manipulate ... --json`) prints.
 assert json.loads(plan.to_json())["command"] == "robots plan"
+assert json.loads(hand.to_json())["command"] == "manipulate"
 assert report.counts.grasps == len(report.grasps) > 0
