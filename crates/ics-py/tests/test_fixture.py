@@ -179,3 +179,17 @@ def test_bad_fixture_input(cli):
         ics.count_fixtures("tetrahedron", type="III")
     with pytest.raises(ValueError, match="expected a polyhedron"):
         ics.fixtures("triangle")
+
+
+def test_ctrl_c_stops_count_fixtures():
+    import _thread
+    import threading
+
+    # About 12 s of work on one core: interrupted after 1 s.
+    threading.Timer(1.0, _thread.interrupt_main).start()
+    t = time.perf_counter()
+    calls = []
+    with pytest.raises(KeyboardInterrupt):
+        ics.count_fixtures("tetrahedron", grid=3, heights=4, progress=lambda d, n: calls.append((d, n)))
+    assert time.perf_counter() - t < 6, "the interrupt did not stop the enumeration promptly"
+    assert calls and all(n > 0 and d <= n for d, n in calls)
