@@ -466,28 +466,34 @@ struct Job {
     report: PartReport,
     params: FixtureParams,
     opts: SearchOptions,
-    reductions: bool,
-    table_counts: bool,
+    set: Settings,
     plan: Plan,
     started: Instant,
 }
 
 /// The run options of `ics fixture` (whole run, no limit, every fixture
 /// re-verified).
-fn run_options(
-    reductions: bool,
-    table_counts: bool,
-    cancel: &std::sync::atomic::AtomicBool,
-) -> RunOptions<'_> {
+fn run_options(set: Settings, cancel: &std::sync::atomic::AtomicBool) -> RunOptions<'_> {
     RunOptions {
-        reductions,
+        reductions: set.reductions,
         shard: Shard::WHOLE,
         limit: None,
-        deadline: None,
+        deadline: set.deadline,
         cancel: Some(cancel),
         verify: true,
-        table_counts,
+        table_counts: set.table_counts,
     }
+}
+
+/// The run settings beyond the search options.
+#[derive(Clone, Copy)]
+struct Settings {
+    /// The exact rules and the symmetry reduction (`--no-reductions`).
+    reductions: bool,
+    /// The thesis's S and P+S counts (`--table-counts`).
+    table_counts: bool,
+    /// `--time-limit`: stop cleanly at this instant.
+    deadline: Option<Instant>,
 }
 
 /// The fixture keyword arguments.
@@ -501,6 +507,7 @@ struct Args<'a> {
     pruning: &'a str,
     reductions: bool,
     table_counts: bool,
+    time_limit: Option<f64>,
 }
 
 fn job(py: Python<'_>, part: &Bound<'_, PyAny>, a: Args<'_>) -> PyResult<Job> {
@@ -513,11 +520,24 @@ fn job(py: Python<'_>, part: &Bound<'_, PyAny>, a: Args<'_>) -> PyResult<Job> {
         pruning,
         solve: true,
     };
-    // As the CLI: `--no-reductions` or `--pruning none` turn them off.
-    let reductions = a.reductions && pruning != Pruning::None;
     let started = Instant::now();
+    let deadline = match a.time_limit {
+        Some(t) if !(t.is_finite() && t > 0.0) => {
+            return Err(bad_input(format!(
+                "time_limit must be a positive number of seconds, got {t}"
+            )))
+        }
+        Some(t) => Some(started + std::time::Duration::from_secs_f64(t.min(1e9))),
+        None => None,
+    };
+    let set = Settings {
+        // As the CLI: `--no-reductions` or `--pruning none` turn them off.
+        reductions: a.reductions && pruning != Pruning::None,
+        table_counts: a.table_counts,
+        deadline,
+    };
     let never = std::sync::atomic::AtomicBool::new(false);
-    let run = run_options(reductions, a.table_counts, &never);
+    let run = run_options(set, &never);
     let s = &*solid;
     let planned = py
         .detach(|| plan(s, &params, &opts, &run))
@@ -528,8 +548,7 @@ fn job(py: Python<'_>, part: &Bound<'_, PyAny>, a: Args<'_>) -> PyResult<Job> {
         report,
         params,
         opts,
-        reductions,
-        table_counts: a.table_counts,
+        set,
         plan: planned,
         started,
     })
@@ -551,6 +570,7 @@ fn job(py: Python<'_>, part: &Bound<'_, PyAny>, a: Args<'_>) -> PyResult<Job> {
     pruning = "full",
     reductions = true,
     table_counts = false,
+    time_limit = None,
     progress = None,
     buffer = 256,
 ))]
@@ -567,6 +587,7 @@ fn fixtures(
     pruning: &str,
     reductions: bool,
     table_counts: bool,
+    time_limit: Option<f64>,
     progress: Option<Py<PyAny>>,
     buffer: usize,
 ) -> PyResult<FixtureStream> {
@@ -586,6 +607,7 @@ fn fixtures(
             pruning,
             reductions,
             table_counts,
+            time_limit,
         },
     )?;
     let (tx, rx) = mpsc::sync_channel::<(FixtureEntry, f64)>(buffer);
@@ -598,8 +620,7 @@ fn fixtures(
         report: part_report,
         params,
         opts,
-        reductions,
-        table_counts,
+        set,
         plan: planned,
         started,
     } = j;
@@ -608,7 +629,7 @@ fn fixtures(
         .name("inescapable-fixtures".into())
         .spawn(move || {
             let t = Instant::now();
-            let run = run_options(reductions, table_counts, &c.cancel);
+            let run = run_options(set, &c.cancel);
             let r = execute(
                 &solid,
                 &params,
@@ -640,7 +661,7 @@ fn fixtures(
         part: part_report,
         device,
         pruning: opts.pruning,
-        reductions,
+        reductions: set.reductions,
         estimated_candidates,
         started,
     })
@@ -661,6 +682,7 @@ fn fixtures(
     pruning = "full",
     reductions = true,
     table_counts = false,
+    time_limit = None,
     progress = None,
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -676,6 +698,7 @@ fn count_fixtures(
     pruning: &str,
     reductions: bool,
     table_counts: bool,
+    time_limit: Option<f64>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyFixtureReport> {
     let j = job(
@@ -691,11 +714,12 @@ fn count_fixtures(
             pruning,
             reductions,
             table_counts,
+            time_limit,
         },
     )?;
     let jr = &j;
     let outcome = run_long(py, progress, |ctl| {
-        let run = run_options(jr.reductions, jr.table_counts, &ctl.cancel);
+        let run = run_options(jr.set, &ctl.cancel);
         execute(
             &jr.solid,
             &jr.params,
@@ -718,7 +742,7 @@ fn count_fixtures(
             fixtures: None,
             search: SearchReport::new(
                 &outcome,
-                j.reductions,
+                j.set.reductions,
                 Shard::WHOLE,
                 j.plan.estimated_candidates(),
             ),

@@ -14,6 +14,10 @@ from conftest import assert_same_document, cli_error, without_seconds_line
 
 SMALL = dict(grid=2, heights=3)
 SMALL_ARGS = ["--grid", "2", "--heights", "3"]
+# About 13 s of enumeration on two cores (124,308 fixtures).
+LONG_PART = "decahedron"
+LONG = dict(grid=3, heights=4)
+LONG_ARGS = ["--grid", "3", "--heights", "4"]
 
 
 @pytest.fixture(scope="module")
@@ -129,7 +133,7 @@ def test_write_json_holds_no_fixture_in_memory():
                 raise KeyboardInterrupt  # stop after the first block of fixtures
             return super().write(s)
 
-    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=4)
+    stream = ics.fixtures(LONG_PART, **LONG, buffer=4)
     with pytest.raises(KeyboardInterrupt):
         stream.write_json(Probe())
     (n0, _), (n1, (done, total)) = seen
@@ -138,12 +142,12 @@ def test_write_json_holds_no_fixture_in_memory():
 
 
 def test_stream_does_not_hold_all_results():
-    # This enumeration takes about 12 s on one core and finds 40,576
+    # This enumeration takes about 13 s on two cores and finds 124,308
     # fixtures; the first ones arrive after the first block of work and the
     # worker then waits for the consumer.
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     t = time.perf_counter()
-    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=4)
+    stream = ics.fixtures(LONG_PART, **LONG, buffer=4)
     first = [next(stream) for _ in range(5)]
     took = time.perf_counter() - t
     assert len(first) == 5 and all(f.immobility_margin > 0 for f in first)
@@ -163,7 +167,7 @@ def test_stream_does_not_hold_all_results():
 
 
 def test_dropping_a_stream_stops_it():
-    stream = ics.fixtures("tetrahedron", grid=3, heights=4, buffer=2)
+    stream = ics.fixtures(LONG_PART, **LONG, buffer=2)
     next(stream)
     del stream  # the worker sees the cancellation flag and ends
     with ics.fixtures("tetrahedron", **SMALL) as s:
@@ -185,11 +189,30 @@ def test_ctrl_c_stops_count_fixtures():
     import _thread
     import threading
 
-    # About 12 s of work on one core: interrupted after 1 s.
+    # Interrupted after 1 s of about 13.
     threading.Timer(1.0, _thread.interrupt_main).start()
     t = time.perf_counter()
     calls = []
     with pytest.raises(KeyboardInterrupt):
-        ics.count_fixtures("tetrahedron", grid=3, heights=4, progress=lambda d, n: calls.append((d, n)))
+        ics.count_fixtures(LONG_PART, **LONG, progress=lambda d, n: calls.append((d, n)))
     assert time.perf_counter() - t < 6, "the interrupt did not stop the enumeration promptly"
     assert calls and all(n > 0 and d <= n for d, n in calls)
+
+
+def test_time_limit_stops_the_run_like_the_cli(cli):
+    out = cli("fixture", LONG_PART, *LONG_ARGS, "--time-limit", "0.5", "--count-only", "--json", "--quiet").stdout
+    t = time.perf_counter()
+    r = ics.count_fixtures(LONG_PART, **LONG, time_limit=0.5)
+    assert time.perf_counter() - t < 5
+    want = json.loads(out)
+    assert r.search.stopped == want["search"]["stopped"] == "time_limit"
+    assert r.search.complete is False and r.search.units_done < r.search.units_total
+    assert r.keys() == [k for k in want if k not in ("schema_version", "command")]
+    s = ics.fixtures(LONG_PART, **LONG, time_limit=0.3)
+    n = sum(1 for _ in s)
+    assert n == s.counts.fixtures and s.search.stopped == "time_limit"
+    proc = cli("fixture", "tetrahedron", "--time-limit=-1", check=False)
+    assert proc.returncode == 2
+    with pytest.raises(ValueError) as e:
+        ics.count_fixtures("tetrahedron", time_limit=-1.0)
+    assert str(e.value) == cli_error(proc).replace("--time-limit", "time_limit")

@@ -267,6 +267,7 @@ def fixtures(
     pruning: str = "full",
     reductions: bool = True,
     table_counts: bool = False,
+    time_limit: Optional[float] = None,
     progress: Optional[Progress] = None,
     buffer: int = 256,
 ) -> FixtureStream: ...
@@ -283,6 +284,7 @@ def count_fixtures(
     pruning: str = "full",
     reductions: bool = True,
     table_counts: bool = False,
+    time_limit: Optional[float] = None,
     progress: Optional[Progress] = None,
 ) -> FixtureReport: ...
 
