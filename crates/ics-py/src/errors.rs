@@ -54,6 +54,9 @@ pub fn no_plan(
 pub fn robots(py: Python<'_>, e: ics_robots::RobotsError) -> PyErr {
     match e {
         ics_robots::RobotsError::NoPlan(_) => no_plan(py, e, None),
+        // Only after the caller's own exception (Ctrl-C, a raising
+        // `progress`), which `run_long` raises instead.
+        ics_robots::RobotsError::Cancelled => internal(e),
         _ => bad_input(e),
     }
 }

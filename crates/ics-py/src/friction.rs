@@ -11,6 +11,7 @@ use crate::errors::{bad_input, internal, no_plan};
 use crate::part::polygon_arg;
 use crate::run::run_long;
 use ics_core::math::{Pose2, Real};
+use ics_core::watch::Watch;
 use ics_friction::four;
 use ics_friction::report::{FourRobotReport, JammingReport};
 use ics_friction::sweep::{self, SweepParameter};
@@ -284,6 +285,8 @@ fn jamming_sweep(
 /// and searched over a `grid` × `grid` set of placements; the plan leaves
 /// the polygon immobilized at `pose`. No jam-free placement raises
 /// `NoPlanError`, whose `report` is the result (with `plan` None).
+/// `progress(done, total)` counts the placements checked; Ctrl-C stops the
+/// search.
 #[pyfunction]
 #[pyo3(signature = (
     polygon, *, friction_angle,
@@ -294,6 +297,7 @@ fn jamming_sweep(
     grid = 8,
     start_fraction = 1.0,
     pose = (0.0, 0.0, 0.0),
+    progress = None,
 ))]
 #[allow(clippy::too_many_arguments)]
 fn four_robots(
@@ -307,6 +311,7 @@ fn four_robots(
     grid: usize,
     start_fraction: Real,
     pose: (Real, Real, Real),
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyFourRobotReport> {
     let (name, s) = setting(polygon, friction_angle, edges, direction, robot_radius)?;
     if let Some((a, b)) = pushers {
@@ -339,14 +344,16 @@ fn four_robots(
         }
     }
     let (st, name) = (&s, &name);
-    let report = run_long(py, None, move |_| {
-        FourRobotReport::compute(
+    let report = run_long(py, progress, move |ctl| {
+        let report_to = |d: u64, t: u64| ctl.set(d, t);
+        FourRobotReport::compute_watched(
             name,
             st,
             pushers.map(|(a, b)| [a, b]),
             grid,
             start_fraction,
             pose,
+            &Watch::new(&report_to, Some(&ctl.cancel)),
         )
     })?
     .map_err(user)?;

@@ -16,12 +16,13 @@ use crate::part::{points, polygon_arg};
 use crate::run::run_long;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{unit2, Point2, Pose2, Real};
+use ics_core::watch::Watch;
 use ics_core::Tolerances;
 use ics_robots::cage::analyze_local;
 use ics_robots::clearance::ObstacleSet;
-use ics_robots::follow::{follow, FollowOptions, PosePath};
+use ics_robots::follow::{follow_watched, FollowOptions, PosePath};
 use ics_robots::micad::{best_micad, micad};
-use ics_robots::navigate::{navigate, NavigateOptions};
+use ics_robots::navigate::{navigate_watched, NavigateOptions};
 use ics_robots::report::{
     polygon_radius, GraspReport, MicadReport, NavigationReport, PathFile, PlanReport,
 };
@@ -230,10 +231,18 @@ fn robots_plan(
         ..Default::default()
     };
     let (p, o, name) = (&*poly, &opts, &name);
-    let report = run_long(py, progress, |_| {
+    let report = run_long(py, progress, |ctl| {
         let t0 = Instant::now();
-        ics_robots::plan(p, r, start, goal, o)
-            .map(|plan| PlanReport::new(name, &plan, n_obstacles, t0.elapsed().as_secs_f64()))
+        let report_to = |d: u64, t: u64| ctl.set(d, t);
+        ics_robots::plan_watched(
+            p,
+            r,
+            start,
+            goal,
+            o,
+            &Watch::new(&report_to, Some(&ctl.cancel)),
+        )
+        .map(|plan| PlanReport::new(name, &plan, n_obstacles, t0.elapsed().as_secs_f64()))
     })?
     .map_err(|e| robots_error(py, e))?;
     Ok(PyRobotsPlanReport::new("robots plan", report))
@@ -342,13 +351,14 @@ fn path_arg(path: &Bound<'_, PyAny>) -> PyResult<(String, Vec<Pose2>)> {
 /// `edges` (default: the triple with the largest discs), the three robots
 /// moving together (§6.3), as `ics robots follow` does.
 #[pyfunction]
-#[pyo3(signature = (polygon, *, robot_radius, path, edges = None))]
+#[pyo3(signature = (polygon, *, robot_radius, path, edges = None, progress = None))]
 fn robots_follow(
     py: Python<'_>,
     polygon: &Bound<'_, PyAny>,
     robot_radius: Real,
     path: &Bound<'_, PyAny>,
     edges: Option<(usize, usize, usize)>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyNavigationReport> {
     let (name, poly, r) = polygon_and_radius(polygon, robot_radius)?;
     let (shown, poses) = path_arg(path)?;
@@ -375,9 +385,12 @@ fn robots_follow(
         },
     };
     let mm = &m;
-    let f = py
-        .detach(|| follow(mm, pp, &FollowOptions::default(), &mut |_| true))
-        .map_err(|e| robots_error(py, e))?;
+    let f = run_long(py, progress, |ctl| {
+        let report_to = |d: u64, t: u64| ctl.set(d, t);
+        let watch = Watch::new(&report_to, Some(&ctl.cancel));
+        follow_watched(mm, pp, &FollowOptions::default(), &mut |_| true, &watch)
+    })?
+    .map_err(|e| robots_error(py, e))?;
     let report = NavigationReport::follow(
         &name,
         &m,
@@ -436,11 +449,13 @@ fn robots_navigate(
     opts.global.seed = seed;
     opts.global.max_samples = max_samples;
     let (p, o, name) = (&*poly, &opts, &name);
-    let report = run_long(py, progress, move |_| {
+    let report = run_long(py, progress, move |ctl| {
         let t0 = Instant::now();
         let n = obstacles.len();
         let set = ObstacleSet::new(obstacles);
-        navigate(p, r, &set, start, goal, o).map(|nav| {
+        let report_to = |d: u64, t: u64| ctl.set(d, t);
+        let watch = Watch::new(&report_to, Some(&ctl.cancel));
+        navigate_watched(p, r, &set, start, goal, o, &watch).map(|nav| {
             NavigationReport::navigation(
                 name,
                 &nav,

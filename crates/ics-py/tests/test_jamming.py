@@ -184,3 +184,20 @@ def test_keyword_defaults_are_the_cli_defaults(cli):
     assert_same_document(ics.jamming_sweep(TRIANGLE, "direction", friction_angle=15.0).to_json(), out)
     out = cli("jamming", "four-robots", TRIANGLE, "--friction-angle", "10", "--json").stdout
     assert_same_document(ics.four_robots(TRIANGLE, friction_angle=10.0).to_json(), out)
+
+
+def test_four_robots_progress_and_ctrl_c():
+    import _thread
+    import threading
+    import time
+
+    calls = []
+    ics.four_robots(TRIANGLE, friction_angle=10.0, grid=20, progress=lambda d, t: calls.append((d, t)))
+    assert calls and all(t == 400 and 0 <= d <= t for d, t in calls)
+    assert calls[-1][0] >= 399
+    # 3,600 placements (about 4 s): interrupted after 0.5 s.
+    threading.Timer(0.5, _thread.interrupt_main).start()
+    t = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        ics.four_robots(TRIANGLE, friction_angle=10.0, grid=60, progress=lambda d, t: None)
+    assert time.perf_counter() - t < 3

@@ -199,3 +199,51 @@ def test_robots_errors(tmp_path):
     bad.write_text('{"path": [{"theta": 0}]}')
     with pytest.raises(ValueError, match="bad-path.json: not a path of poses"):
         robots.follow("triangle", robot_radius=31.0, path=bad)
+
+
+def _box(x0, y0, x1, y1):
+    return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+
+
+# A closed ring of walls around the goal (500, 0): RRT-Connect spends its
+# whole sample budget (200,000 samples: about 80 s) before giving up.
+RING = [_box(250, -250, 750, -200), _box(250, 200, 750, 250), _box(250, -200, 300, 200), _box(700, -200, 750, 200)]
+
+
+@pytest.mark.parametrize("call", ["navigate", "plan"])
+def test_ctrl_c_stops_a_long_robot_planner(call):
+    import _thread
+    import threading
+    import time
+
+    calls = []
+    kw = dict(robot_radius=31.0, obstacles=RING, start=(0, 0, 0), goal=(500, 0, 0), progress=lambda d, t: calls.append((d, t)))
+    f = robots.navigate if call == "navigate" else robots.plan
+    if call == "navigate":
+        kw["max_samples"] = 200_000
+    # robots.plan's global planner gives up after its fixed 20,000 samples
+    # (about 2.7 s here), so it is interrupted sooner.
+    threading.Timer(1.0 if call == "navigate" else 0.3, _thread.interrupt_main).start()
+    t = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        f("triangle", **kw)
+    took = time.perf_counter() - t
+    assert took < 5, f"Ctrl-C took {took:.1f} s to stop robots.{call}"
+    # Real progress: a total, rising reports.
+    assert calls and all(t > 0 and 0 <= d <= t for d, t in calls), calls[:5]
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+
+
+def test_navigate_progress_reaches_the_end(small_pentagon):
+    calls = []
+    robots.navigate(small_pentagon, robot_radius=0.05, obstacles=SLALOM, start=(0, 0, 0), goal=(10, 0, 0.5),
+                    progress=lambda d, t: calls.append((d, t)))
+    assert calls[-1] == (1000, 1000)
+
+
+def test_follow_reports_progress(navigation, small_pentagon):
+    _, nav = navigation
+    calls = []
+    f = robots.follow(small_pentagon, robot_radius=0.05, path=nav, progress=lambda d, t: calls.append((d, t)))
+    assert f.counts.steps > 0
+    assert calls and all(t == 1000 and 0 <= d <= t for d, t in calls)

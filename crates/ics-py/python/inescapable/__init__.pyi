@@ -443,5 +443,6 @@ def four_robots(
     grid: int = 8,
     start_fraction: float = 1.0,
     pose: Tuple[float, float, float] = (0.0, 0.0, 0.0),
+    progress: Optional[Progress] = None,
 ) -> FourRobotReport:
     """`ics jamming four-robots ...`; raises NoPlanError (with `.report`) when no placement is jam-free."""

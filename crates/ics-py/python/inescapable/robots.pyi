@@ -53,6 +53,7 @@ def follow(
     robot_radius: float,
     path: PathLikePoses,
     edges: Optional[Edges] = None,
+    progress: Optional[Progress] = None,
 ) -> NavigationReport:
     """`ics robots follow`; `path` is a file, a NavigationReport, or poses (x, y, θ) / {theta, translation}."""
 
