@@ -244,7 +244,7 @@ fn jamming(
     polygon_sides = None,
     from_ = None,
     to = None,
-    steps = 200,
+    steps = sweep::DEFAULT_STEPS,
     progress = None,
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -294,8 +294,8 @@ fn jamming_sweep(
     direction = None,
     robot_radius = 0.0,
     pushers = None,
-    grid = 8,
-    start_fraction = 1.0,
+    grid = four::DEFAULT_GRID,
+    start_fraction = four::DEFAULT_START_FRACTION,
     pose = (0.0, 0.0, 0.0),
     progress = None,
 ))]

@@ -42,6 +42,11 @@ fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
             "seed": nav.global.seed,
             "max_samples": nav.global.max_samples,
         },
+        "jamming_sweep": {"steps": ics_friction::sweep::DEFAULT_STEPS},
+        "four_robots": {
+            "grid": ics_friction::four::DEFAULT_GRID,
+            "start_fraction": ics_friction::four::DEFAULT_START_FRACTION,
+        },
         "pruning": ics_core::Pruning::default().to_string(),
     });
     record::to_plain(py, &v)

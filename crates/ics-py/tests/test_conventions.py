@@ -100,6 +100,9 @@ def test_defaults_are_the_library_defaults_and_the_stubs_say_so():
     s = ics.fixtures("tetrahedron", grid=2, heights=1)
     assert {k: v for k, v in s.fixture.to_dict().items() if k != "type"} == {**fixture, "grid": 2, "heights": 1}
     s.close()
+    for f in ("jamming_sweep", "four_robots"):
+        d = stub_defaults(PKG / "__init__.pyi", f)
+        assert {k: d[k] for k in ics.DEFAULTS[f]} == ics.DEFAULTS[f], f
     d = stub_defaults(PKG / "robots.pyi", "plan")
     assert {k: d[k] for k in ics.DEFAULTS["robots_plan"]} == ics.DEFAULTS["robots_plan"]
     d = stub_defaults(PKG / "robots.pyi", "navigate")
