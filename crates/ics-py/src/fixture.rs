@@ -118,7 +118,7 @@ impl PyFixture {
 }
 
 /// What the worker hands back when it ends.
-type Outcome = (Result<RunOutcome, FixtureError>, f64);
+type Outcome = Result<RunOutcome, FixtureError>;
 
 struct StreamState {
     rx: Option<Receiver<(FixtureEntry, f64)>>,
@@ -159,7 +159,7 @@ impl FixtureStream {
         }
         st.rx = None;
         if let Some(h) = st.worker.take() {
-            let (r, _) = py.detach(move || h.join()).map_err(panic_message)?;
+            let r = py.detach(move || h.join()).map_err(panic_message)?;
             if !cancel {
                 let outcome = r.map_err(|e| run_error(&self.name, e))?;
                 st.tail = Some(FixtureTail {
@@ -628,9 +628,8 @@ fn fixtures(
     let worker = std::thread::Builder::new()
         .name("inescapable-fixtures".into())
         .spawn(move || {
-            let t = Instant::now();
             let run = run_options(set, &c.cancel);
-            let r = execute(
+            execute(
                 &solid,
                 &params,
                 &opts,
@@ -644,8 +643,7 @@ fn fixtures(
                     }
                 },
                 &|d, n| c.set(d, n),
-            );
-            (r, t.elapsed().as_secs_f64())
+            )
         })
         .map_err(|e| internal(format!("cannot start a worker thread: {e}")))?;
     Ok(FixtureStream {
