@@ -194,7 +194,7 @@ def test_four_robots_progress_and_ctrl_c():
     calls = []
     ics.four_robots(TRIANGLE, friction_angle=10.0, grid=20, progress=lambda d, t: calls.append((d, t)))
     assert calls and all(t == 400 and 0 <= d <= t for d, t in calls)
-    assert calls[-1][0] >= 399
+    assert calls[-1] == (400, 400)
     # 3,600 placements (about 4 s): interrupted after 0.5 s.
     threading.Timer(0.5, _thread.interrupt_main).start()
     t = time.perf_counter()
