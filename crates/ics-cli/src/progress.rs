@@ -7,6 +7,7 @@
 //! the bar while it writes, so a table printed line by line under a bar on
 //! the same terminal stays intact.
 
+use ics_core::watch::Watch;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle, TermLike};
 use std::io::Write;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -45,6 +46,13 @@ impl Stderr {
     fn put(&self, s: &str) -> std::io::Result<()> {
         std::io::stderr().lock().write_all(s.as_bytes())
     }
+    /// A cursor move of `n` cells (`ESC [ n code`); none for `n = 0`.
+    fn csi(&self, n: usize, code: char) -> std::io::Result<()> {
+        if n == 0 {
+            return Ok(());
+        }
+        self.put(&format!("\x1b[{n}{code}"))
+    }
 }
 
 impl TermLike for Stderr {
@@ -52,28 +60,16 @@ impl TermLike for Stderr {
         100
     }
     fn move_cursor_up(&self, n: usize) -> std::io::Result<()> {
-        if n > 0 {
-            self.put(&format!("\x1b[{n}A"))?;
-        }
-        Ok(())
+        self.csi(n, 'A')
     }
     fn move_cursor_down(&self, n: usize) -> std::io::Result<()> {
-        if n > 0 {
-            self.put(&format!("\x1b[{n}B"))?;
-        }
-        Ok(())
+        self.csi(n, 'B')
     }
     fn move_cursor_right(&self, n: usize) -> std::io::Result<()> {
-        if n > 0 {
-            self.put(&format!("\x1b[{n}C"))?;
-        }
-        Ok(())
+        self.csi(n, 'C')
     }
     fn move_cursor_left(&self, n: usize) -> std::io::Result<()> {
-        if n > 0 {
-            self.put(&format!("\x1b[{n}D"))?;
-        }
-        Ok(())
+        self.csi(n, 'D')
     }
     fn write_line(&self, s: &str) -> std::io::Result<()> {
         self.put(&format!("{s}\n"))
@@ -99,6 +95,16 @@ pub fn suspend<R>(f: impl FnOnce() -> R) -> R {
         Some(b) => b.suspend(f),
         None => f(),
     }
+}
+
+/// Run `f` with a [`Watch`] whose reports drive a bar labelled `label`
+/// (finished when `f` returns).
+pub fn with_watch<R>(label: &str, quiet: bool, f: impl FnOnce(&Watch) -> R) -> R {
+    let bar = Progress::new(1, label, quiet);
+    let report = |done, total| bar.report(done, total);
+    let r = f(&Watch::new(&report, None));
+    bar.finish();
+    r
 }
 
 /// A delayed progress bar.

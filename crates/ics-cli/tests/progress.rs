@@ -20,37 +20,9 @@ fn run(args: &[&str], progress: &str) -> Output {
 
 /// The commands and the label their bar shows.
 fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
-    let nav = vec![
-        "robots",
-        "navigate",
-        "triangle",
-        "--robot-radius",
-        "31",
-        "--obstacles",
-        "data/parts/obstacles.json",
-        "--start",
-        "0,0,0",
-        "--goal",
-        "650,120,1",
-        "--json",
-    ];
-    let plan = vec![
-        "robots",
-        "plan",
-        "triangle",
-        "--robot-radius",
-        "31",
-        "--start",
-        "0,0,0",
-        "--goal",
-        "650,120,1",
-        "--obstacles",
-        "data/parts/obstacles.json",
-        "--json",
-    ];
     vec![
-        (nav, "navigation"),
-        (plan, "robot plan"),
+        (common::NAVIGATE_DEMO.to_vec(), "navigation"),
+        (common::PLAN_DEMO.to_vec(), "robot plan"),
         (
             vec![
                 "jamming",

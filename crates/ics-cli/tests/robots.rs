@@ -2,6 +2,7 @@
 //! shapes (validated against the schemas of the typed results), exit codes
 //! (2 bad input, 3 no plan), files, and the golden cases of ch. 5–6.
 
+mod common;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -230,22 +231,9 @@ fn robots_plan_json_replays_to_the_goal() {
     std::fs::create_dir_all(&dir).unwrap();
     let svg_dir = dir.join("svg");
     let svg = svg_dir.join("plan.svg");
-    let j = json_of(&ics(&[
-        "robots",
-        "plan",
-        "triangle",
-        "--robot-radius",
-        "31",
-        "--start",
-        "0,0,0",
-        "--goal",
-        "650,120,1",
-        "--obstacles",
-        "data/parts/obstacles.json",
-        "--json",
-        "--svg",
-        svg_dir.to_str().unwrap(),
-    ]));
+    let mut args = common::PLAN_DEMO.to_vec();
+    args.extend(["--svg", svg_dir.to_str().unwrap()]);
+    let j = json_of(&ics(&args));
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
     let mut q: Vec<[f64; 2]> = j["robots_start"]
         .as_array()
@@ -327,20 +315,7 @@ fn every_robots_command_validates_against_its_schema() {
     ]));
     validate::<MicadReport>(&j);
     assert_eq!(j["triples"].as_array().unwrap().len(), 10);
-    let j = json_of(&ics(&[
-        "robots",
-        "navigate",
-        "triangle",
-        "--robot-radius",
-        "31",
-        "--obstacles",
-        "data/parts/obstacles.json",
-        "--start",
-        "0,0,0",
-        "--goal",
-        "650,120,1",
-        "--json",
-    ]));
+    let j = json_of(&ics(common::NAVIGATE_DEMO));
     validate::<NavigationReport>(&j);
 }
 

@@ -358,23 +358,10 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
         }
     }
     let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
-    let bar = crate::progress::Progress::new(
-        (a.grid * a.grid) as u64,
-        "four-robot placements",
-        a.quiet.quiet,
-    );
-    let report_to = |d: u64, t: u64| bar.report(d, t);
-    let report = FourRobotReport::compute_watched(
-        &name,
-        &s,
-        pushers,
-        a.grid,
-        a.start_fraction,
-        pose,
-        &ics_core::watch::Watch::new(&report_to, None),
-    )
+    let report = crate::progress::with_watch("four-robot placements", a.quiet.quiet, |w| {
+        FourRobotReport::compute_watched(&name, &s, pushers, a.grid, a.start_fraction, pose, w)
+    })
     .map_err(user)?;
-    bar.finish();
     if let Some(dir) = dir {
         if let (Some(c), Some(p)) = (report.chosen(), &report.plan) {
             let title = format!("{name}: four-robot push grasp, edges {:?}", s.edges);

@@ -102,3 +102,36 @@ pub fn is_root() -> bool {
         .map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
         .unwrap_or(false)
 }
+
+/// `ics robots navigate` on the demo scene (the triangle of §6.4 among
+/// `data/parts/obstacles.json`), as JSON.
+pub const NAVIGATE_DEMO: &[&str] = &[
+    "robots",
+    "navigate",
+    "triangle",
+    "--robot-radius",
+    "31",
+    "--obstacles",
+    "data/parts/obstacles.json",
+    "--start",
+    "0,0,0",
+    "--goal",
+    "650,120,1",
+    "--json",
+];
+
+/// `ics robots plan` on the same scene, as JSON.
+pub const PLAN_DEMO: &[&str] = &[
+    "robots",
+    "plan",
+    "triangle",
+    "--robot-radius",
+    "31",
+    "--start",
+    "0,0,0",
+    "--goal",
+    "650,120,1",
+    "--obstacles",
+    "data/parts/obstacles.json",
+    "--json",
+];

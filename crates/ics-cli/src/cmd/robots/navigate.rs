@@ -3,11 +3,10 @@
 use super::{load, load_obstacles, parse_edges, parse_pose, user};
 use crate::opts::QuietOpt;
 use crate::out::OutDir;
-use crate::progress::Progress;
+use crate::progress::with_watch;
 use crate::{bad_input, outln};
 use clap::Args;
 use ics_core::math::Real;
-use ics_core::watch::Watch;
 use ics_robots::clearance::ObstacleSet;
 use ics_robots::navigate::{navigate_watched, NavigateOptions};
 use ics_robots::report::NavigationReport;
@@ -75,19 +74,10 @@ pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
     opts.global.max_samples = a.max_samples;
     let t0 = Instant::now();
     let set = ObstacleSet::new(obstacles.clone());
-    let bar = Progress::new(1000, "navigation (path, then following)", a.quiet.quiet);
-    let report_to = |d: u64, t: u64| bar.report(d, t);
-    let nav = navigate_watched(
-        &poly,
-        a.robot_radius,
-        &set,
-        start,
-        goal,
-        &opts,
-        &Watch::new(&report_to, None),
-    )
+    let nav = with_watch("navigation (path, then following)", a.quiet.quiet, |w| {
+        navigate_watched(&poly, a.robot_radius, &set, start, goal, &opts, w)
+    })
     .map_err(user)?;
-    bar.finish();
     let report = NavigationReport::navigation(
         &name,
         &nav,

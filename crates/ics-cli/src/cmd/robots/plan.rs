@@ -5,10 +5,9 @@ use super::{load, load_obstacles, parse_edges, parse_pose, user};
 use crate::bad_input;
 use crate::out::OutDir;
 use crate::outln;
-use crate::progress::Progress;
+use crate::progress::with_watch;
 use clap::Args;
 use ics_core::math::Real;
-use ics_core::watch::Watch;
 use ics_robots::motion::Motion;
 use ics_robots::report::PlanReport;
 use ics_robots::{ObstaclePlanner, PlanOptions};
@@ -86,18 +85,10 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
         ..Default::default()
     };
     let t0 = Instant::now();
-    let bar = Progress::new(1, "robot plan", a.quiet.quiet);
-    let report_to = |d: u64, t: u64| bar.report(d, t);
-    let p = ics_robots::plan_watched(
-        &poly,
-        a.robot_radius,
-        start,
-        goal,
-        &opts,
-        &Watch::new(&report_to, None),
-    )
+    let p = with_watch("robot plan", a.quiet.quiet, |w| {
+        ics_robots::plan_watched(&poly, a.robot_radius, start, goal, &opts, w)
+    })
     .map_err(user)?;
-    bar.finish();
     let secs = t0.elapsed().as_secs_f64();
     let report = PlanReport::new(&name, &p, obstacles.len(), secs);
     if let Some(dir) = svg {
