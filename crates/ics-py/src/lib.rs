@@ -13,6 +13,7 @@ mod errors;
 mod fixture;
 mod friction;
 mod gripper;
+mod manipulate;
 mod mobility;
 mod part;
 mod record;
@@ -34,11 +35,17 @@ fn defaults(py: Python<'_>) -> PyResult<Py<PyAny>> {
     let v = serde_json::json!({
         "gripper": record::value_of(&ics_gripper::GripperParams::default())?,
         "fixture": fixture,
+        "manipulate": record::value_of(&ics_gripper::ManipulationOptions::default())?,
         "robots_plan": {"safety": plan.safety, "planner": plan.obstacle_planner.to_string()},
         "robots_navigate": {
             "epsilon": nav.epsilon,
             "seed": nav.global.seed,
             "max_samples": nav.global.max_samples,
+        },
+        "jamming_sweep": {"steps": ics_friction::sweep::DEFAULT_STEPS},
+        "four_robots": {
+            "grid": ics_friction::four::DEFAULT_GRID,
+            "start_fraction": ics_friction::four::DEFAULT_START_FRACTION,
         },
         "pruning": ics_core::Pruning::default().to_string(),
     });
@@ -58,6 +65,7 @@ fn _inescapable(m: &Bound<'_, PyModule>) -> PyResult<()> {
     part::register(m)?;
     mobility::register(m)?;
     gripper::register(m)?;
+    manipulate::register(m)?;
     fixture::register(m)?;
     robots::register(m)?;
     friction::register(m)?;

@@ -86,6 +86,11 @@ def test_defaults_are_the_library_defaults_and_the_stubs_say_so():
     for f in ("grasps", "capture_graph", "plan"):
         d = stub_defaults(PKG / "__init__.pyi", f)
         assert {k: d[k] for k in gripper} == gripper, f
+    manipulate = ics.DEFAULTS["manipulate"]
+    assert manipulate == {"planner": "icsu", "ics": "exact", "margin": 0.1, "cages": True}
+    for f in ("capture_graph", "plan"):
+        d = stub_defaults(PKG / "__init__.pyi", f)
+        assert {k: d[k] for k in manipulate} == manipulate, f
     d = stub_defaults(PKG / "__init__.pyi", "grasps")
     assert d["pruning"] == ics.DEFAULTS["pruning"]
     fixture = ics.DEFAULTS["fixture"]
@@ -95,6 +100,9 @@ def test_defaults_are_the_library_defaults_and_the_stubs_say_so():
     s = ics.fixtures("tetrahedron", grid=2, heights=1)
     assert {k: v for k, v in s.fixture.to_dict().items() if k != "type"} == {**fixture, "grid": 2, "heights": 1}
     s.close()
+    for f in ("jamming_sweep", "four_robots"):
+        d = stub_defaults(PKG / "__init__.pyi", f)
+        assert {k: d[k] for k in ics.DEFAULTS[f]} == ics.DEFAULTS[f], f
     d = stub_defaults(PKG / "robots.pyi", "plan")
     assert {k: d[k] for k in ics.DEFAULTS["robots_plan"]} == ics.DEFAULTS["robots_plan"]
     d = stub_defaults(PKG / "robots.pyi", "navigate")

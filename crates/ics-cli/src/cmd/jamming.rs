@@ -82,7 +82,7 @@ struct RangeArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "B")]
     to: Option<Real>,
     /// Sweep points
-    #[arg(long, default_value_t = 200, value_name = "N")]
+    #[arg(long, default_value_t = ics_friction::sweep::DEFAULT_STEPS, value_name = "N")]
     steps: usize,
     #[command(flatten)]
     quiet: crate::opts::QuietOpt,
@@ -96,14 +96,16 @@ struct FourArgs {
     #[arg(long, value_name = "t1,t2")]
     pushers: Option<String>,
     /// Placements searched per side of the foot
-    #[arg(long, default_value_t = 8, value_name = "N")]
+    #[arg(long, default_value_t = ics_friction::four::DEFAULT_GRID, value_name = "N")]
     grid: usize,
     /// Start opening of the pushers as a fraction of the four-robot cage opening, in (0, 1]
-    #[arg(long, default_value_t = 1.0, value_name = "f")]
+    #[arg(long, default_value_t = ics_friction::four::DEFAULT_START_FRACTION, value_name = "f")]
     start_fraction: Real,
     /// Pose `x,y,θ` (θ in radians) at which the plan leaves the polygon immobilized
     #[arg(long, default_value = "0,0,0", allow_hyphen_values = true)]
     pose: String,
+    #[command(flatten)]
+    quiet: crate::opts::QuietOpt,
 }
 
 /// Dispatch.
@@ -356,8 +358,10 @@ fn run_four(a: FourArgs) -> anyhow::Result<()> {
         }
     }
     let dir = a.setting.svg.as_deref().map(OutDir::prepare).transpose()?;
-    let report = FourRobotReport::compute(&name, &s, pushers, a.grid, a.start_fraction, pose)
-        .map_err(user)?;
+    let report = crate::progress::with_watch("four-robot placements", a.quiet.quiet, |w| {
+        FourRobotReport::compute_watched(&name, &s, pushers, a.grid, a.start_fraction, pose, w)
+    })
+    .map_err(user)?;
     if let Some(dir) = dir {
         if let (Some(c), Some(p)) = (report.chosen(), &report.plan) {
             let title = format!("{name}: four-robot push grasp, edges {:?}", s.edges);

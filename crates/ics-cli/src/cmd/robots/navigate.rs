@@ -1,12 +1,14 @@
 //! `ics robots navigate` (thesis §6.4).
 
 use super::{load, load_obstacles, parse_edges, parse_pose, user};
+use crate::opts::QuietOpt;
 use crate::out::OutDir;
+use crate::progress::with_watch;
 use crate::{bad_input, outln};
 use clap::Args;
 use ics_core::math::Real;
 use ics_robots::clearance::ObstacleSet;
-use ics_robots::navigate::{navigate, NavigateOptions};
+use ics_robots::navigate::{navigate_watched, NavigateOptions};
 use ics_robots::report::NavigationReport;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -46,6 +48,8 @@ pub struct NavigateArgs {
     /// Write navigation.svg and micads.svg into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
+    #[command(flatten)]
+    pub quiet: QuietOpt,
 }
 
 pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
@@ -70,7 +74,10 @@ pub fn run(a: NavigateArgs) -> anyhow::Result<()> {
     opts.global.max_samples = a.max_samples;
     let t0 = Instant::now();
     let set = ObstacleSet::new(obstacles.clone());
-    let nav = navigate(&poly, a.robot_radius, &set, start, goal, &opts).map_err(user)?;
+    let nav = with_watch("navigation (path, then following)", a.quiet.quiet, |w| {
+        navigate_watched(&poly, a.robot_radius, &set, start, goal, &opts, w)
+    })
+    .map_err(user)?;
     let report = NavigationReport::navigation(
         &name,
         &nav,

@@ -5,6 +5,7 @@ use super::{load, load_obstacles, parse_edges, parse_pose, user};
 use crate::bad_input;
 use crate::out::OutDir;
 use crate::outln;
+use crate::progress::with_watch;
 use clap::Args;
 use ics_core::math::Real;
 use ics_robots::motion::Motion;
@@ -48,6 +49,8 @@ pub struct PlanArgs {
     /// Write plan.svg (Figs. 5.12–5.13) into the folder DIR
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
+    #[command(flatten)]
+    pub quiet: crate::opts::QuietOpt,
 }
 
 pub fn run(a: PlanArgs) -> anyhow::Result<()> {
@@ -82,7 +85,10 @@ pub fn run(a: PlanArgs) -> anyhow::Result<()> {
         ..Default::default()
     };
     let t0 = Instant::now();
-    let p = ics_robots::plan(&poly, a.robot_radius, start, goal, &opts).map_err(user)?;
+    let p = with_watch("robot plan", a.quiet.quiet, |w| {
+        ics_robots::plan_watched(&poly, a.robot_radius, start, goal, &opts, w)
+    })
+    .map_err(user)?;
     let secs = t0.elapsed().as_secs_f64();
     let report = PlanReport::new(&name, &p, obstacles.len(), secs);
     if let Some(dir) = svg {
