@@ -121,6 +121,42 @@ fn in_hand_plan_every_step_ends_at_its_planned_pose() {
     }
 }
 
+/// The default in-hand plans (ICSU, continuous heights, exact regions;
+/// issue 14) are replayed too, pins with their shafts.
+#[test]
+fn icsu_plan_is_replayed() {
+    let j = tmp("icsu.json");
+    write_output(
+        &[
+            "manipulate",
+            "tetrahedron",
+            "--from",
+            "1.5,1.5,0",
+            "--to",
+            "1.5,1.5,2",
+            "--bottom-face",
+            "1",
+            "--json",
+            "--quiet",
+        ],
+        &j,
+    );
+    let plan: serde_json::Value = serde_json::from_slice(&std::fs::read(&j).unwrap()).unwrap();
+    assert_eq!(plan["model"]["planner"], "icsu");
+    let n = plan["steps"].as_array().unwrap().len();
+    assert!(n > 5);
+    let v = simulate(&j, &["--samples", "1"]);
+    assert_eq!(v["scenario"], "in_hand_plan");
+    assert_eq!(v["successes"], 1);
+    assert_eq!(v["left_region"], 0);
+    let steps = v["in_hand_steps"].as_array().unwrap();
+    assert_eq!(steps.len(), n);
+    for s in &steps[1..] {
+        assert!(s["entry_clearance"].as_f64().unwrap() > -1e-3);
+        assert_eq!(s["caged"], false);
+    }
+}
+
 #[test]
 fn robots_plan_perturbed_executions_reach_the_goal() {
     let j = tmp("rp.json");
