@@ -926,14 +926,28 @@ impl IcsuGraph {
     /// others are whole slices `T(δ, θ)` of the maximum ICS regions of the
     /// triple's height samples at their model openings.
     pub fn capture_pieces(&self, b: usize, theta: Real) -> Vec<(Vec<Point2>, PieceHeights)> {
+        self.capture_pieces_from(b, theta, 0, true)
+    }
+
+    /// [`Self::capture_pieces`] from the height sample `first` on, with or
+    /// without `P_xy(θ)` (`map`).
+    fn capture_pieces_from(
+        &self,
+        b: usize,
+        theta: Real,
+        first: usize,
+        map: bool,
+    ) -> Vec<(Vec<Point2>, PieceHeights)> {
         let tb = &self.triples[b];
         let mut out = Vec::with_capacity(tb.samples.len() + 1);
-        if let Some((_, xy)) = self.region_at(b, theta) {
-            out.push((xy, PieceHeights::Map));
+        if map {
+            if let Some((_, xy)) = self.region_at(b, theta) {
+                out.push((xy, PieceHeights::Map));
+            }
         }
         let q = &self.quadruples[tb.quadruple];
         let pos = self.pos(b);
-        for s in &tb.samples {
+        for s in &tb.samples[first.min(tb.samples.len())..] {
             let opening = self.reserve(s.offset - tb.amplitude, s.opening);
             let span = opening - (s.offset - tb.amplitude);
             if tb.span_needed(theta) >= span {
@@ -1027,7 +1041,21 @@ impl IcsuGraph {
             .map(|&(ia, ib)| {
                 let mut out = Vec::new();
                 let ta = &self.triples[ia];
-                for (piece, _) in self.capture_pieces(ib, ta.theta0) {
+                // Into a densified triple, only its new samples: the pieces
+                // it had are empty outside its former orientation range and
+                // were examined inside it (the graph is the same as with
+                // every piece, `densify_pass_keeps_the_graph`).
+                let tb = &self.triples[ib];
+                let pieces = match only {
+                    Some(_) => self.capture_pieces_from(
+                        ib,
+                        ta.theta0,
+                        tb.samples.len() - tb.densified,
+                        false,
+                    ),
+                    None => self.capture_pieces(ib, ta.theta0),
+                };
+                for (piece, _) in pieces {
                     self.lattice_switches(ia, ib, &piece, &mut out);
                 }
                 out.sort_unstable();
@@ -1328,5 +1356,54 @@ impl IcsuGraph {
             out.push(cur);
         }
         None
+    }
+}
+
+#[cfg(test)]
+mod densify_tests {
+    use super::*;
+    use ics_core::math::Point3;
+    use ics_core::Tolerances;
+
+    /// The second pass (switches into densified triples from their new
+    /// samples only) gives the same graph as examining every piece of every
+    /// pair of the final triples.
+    #[test]
+    fn densify_pass_keeps_the_graph() {
+        let p = [
+            [0.0, 0.0, 0.0],
+            [3.1, 0.4, 0.0],
+            [0.9, 2.6, 0.0],
+            [1.2, 0.9, 2.1],
+        ];
+        let part = ics_core::geometry::convex_hull3(
+            &p.map(|v| Point3::new(v[0], v[1], v[2])),
+            &Tolerances::default(),
+        )
+        .unwrap();
+        let params = GripperParams {
+            grid: 5,
+            ..Default::default()
+        };
+        let g = IcsuGraph::build(
+            &part,
+            &params,
+            crate::exact::IcsModel::Exact,
+            0.1,
+            true,
+            &|_| {},
+        );
+        assert!(g.triples.iter().any(|t| t.densified > 0));
+        let (mut edges, _) = g.switches(None);
+        edges.extend(g.cage_edges());
+        let full = Digraph::from_edges(g.nodes.len(), &edges);
+        assert_eq!(full.edge_count(), g.graph.edge_count());
+        for v in 0..g.nodes.len() {
+            let mut a = full.successors(v).to_vec();
+            let mut b = g.graph.successors(v).to_vec();
+            a.sort_unstable();
+            b.sort_unstable();
+            assert_eq!(a, b, "node {v}");
+        }
     }
 }
