@@ -164,8 +164,5 @@ fn discrete_plan_on_exact_regions_is_replayed() {
         0.0,
     )
     .unwrap();
-    // The nominal execution only (run 0: from the first node's immobilized
-    // pose). Random starts anywhere in the first exact region are not all
-    // brought back in the engine (docs/results.md, "Physics checks").
-    check_success(&json(&r), 1, r.steps.len());
+    check_success(&json(&r), 2, r.steps.len());
 }

@@ -81,9 +81,12 @@ pub fn planned(r: &ManipulationReport) -> Result<GripperInput<Vec<PinSetting>>, 
                 "{ctx}: pose_after differs from the immobilizing pose recomputed from the part and the pins"
             ));
         }
-        // The file's opening is the one the plan uses.
+        // The file's opening is the one the plan uses (`ics` is relative
+        // to the setting's lift).
         let mut s = s;
-        s.ics = s.ics.with_opening(st.open_to);
+        s.ics = s
+            .ics
+            .with_opening(st.open_to - s.lift as Real * params.height_step);
         if st.kind == StepKind::Cage {
             s.planned = *fp;
         }
