@@ -4,6 +4,7 @@
 //! pruning.
 
 use crate::bounds::{margin_bound, vertical_offsets, UpCone};
+use crate::invariants::RigidInvariants;
 use crate::faces::{distance_ranges, equilibrium_subfaces, equilibrium_weights};
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::{ConvexPolyhedron, DistanceRange};
@@ -93,6 +94,10 @@ pub struct Assignment {
     /// ([`vertical_offsets`] over the equilibrium sub-faces); `None` when P
     /// or rule O rejects the assignment.
     pub offsets_z: Option<[[(Real, Real); 4]; 4]>,
+    /// Rule G: ranges of the rigid invariants of the centres over the
+    /// equilibrium sub-faces ([`RigidInvariants`]); `None` when P or rule
+    /// O rejects the assignment.
+    pub invariants: Option<RigidInvariants>,
     /// An upper bound on the immobility margin of its fixtures
     /// ([`margin_bound`], filled in by [`set_margin_bounds`]); `+∞` when
     /// none was computed.
@@ -204,12 +209,15 @@ pub fn assignments(
                     let plate2 = [0, 1, 2, 3].map(|i| split[perm(i)]);
                     let cone = UpCone::new(&normals, &plate2);
                     let cone_ok = cone.may_be_nonempty(tol.angle);
-                    let offsets_z = match (&loops, cone_ok) {
+                    let (offsets_z, invariants) = match (&loops, cone_ok) {
                         (Some(lp), true) => {
                             let ordered: [Vec<_>; 4] = [0, 1, 2, 3].map(|i| lp[perm(i)].clone());
-                            Some(vertical_offsets(&cone, &ordered, eps))
+                            (
+                                Some(vertical_offsets(&cone, &ordered, eps)),
+                                RigidInvariants::new(&ordered, eps),
+                            )
                         }
-                        _ => None,
+                        _ => (None, None),
                     };
                     out.push(Assignment {
                         kind,
@@ -222,6 +230,7 @@ pub fn assignments(
                         subfaces: sub.as_ref().map(pick),
                         cone_ok,
                         offsets_z,
+                        invariants,
                         margin_bound: Real::INFINITY,
                         flip_of: None,
                     });

@@ -24,6 +24,7 @@ use ics_core::geometry::DistanceRange;
 use ics_core::lattice::{
     scan_shells2, scan_shells3, CircularShell, IndexBox, Lattice2, Lattice3, SphericalShell,
 };
+use crate::invariants::RigidInvariants;
 use ics_core::math::{Point2, Point3, Real};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -125,6 +126,10 @@ fn shell(c: Point3, r: &DistanceRange) -> SphericalShell {
 type Spans = Vec<(Real, Real)>;
 
 /// Intersect a list of intervals with another, in place.
+pub(crate) fn intersect_spans(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
+    intersect(a, b)
+}
+
 fn intersect(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
     let mut out = Vec::with_capacity(a.len() + b.len());
     for &(l1, h1) in a.iter() {
@@ -186,6 +191,9 @@ pub struct CandidateScan<'a> {
     /// Quarter-turn symmetry: keep only locator-2 hole offsets with
     /// `x > 0, y ≥ 0` ([`canonical_offset`](crate::symmetry::canonical_offset)).
     pub quadrant: bool,
+    /// Rule G: ranges of the rigid invariants of the four centres
+    /// ([`RigidInvariants`]); `None` scans without them.
+    pub invariants: Option<&'a RigidInvariants>,
 }
 
 impl CandidateScan<'_> {
@@ -206,6 +214,7 @@ impl CandidateScan<'_> {
             min_gap,
             offsets_z: None,
             quadrant: false,
+            invariants: None,
         }
     }
 
@@ -432,6 +441,9 @@ impl CandidateScan<'_> {
                         for w in &window {
                             intersect(&mut z, &[*w]);
                         }
+                        if let (Some(inv), false) = (self.invariants, z.is_empty()) {
+                            inv.delta_spans(&[c1, c2, c3, p], &[false, false, false, true], &mut z);
+                        }
                         if !z.is_empty() {
                             emit(x, y);
                         }
@@ -561,6 +573,10 @@ impl CandidateScan<'_> {
                             self.z_window(1, 3, c2.z, drop),
                         ] {
                             intersect(&mut z, &[w]);
+                        }
+                        if let (Some(inv), false) = (self.invariants, z.is_empty()) {
+                            let b4 = g.point(x, y, -drop);
+                            inv.delta_spans(&[c1, c2, c3, b4], &[false, false, true, true], &mut z);
                         }
                         if !z.is_empty() {
                             emit(x, y, h4);

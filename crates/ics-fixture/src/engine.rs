@@ -124,6 +124,11 @@ impl Plan {
                 None
             },
             quadrant: self.reductions,
+            invariants: if self.reductions && self.pruning == Pruning::Full {
+                a.invariants.as_ref()
+            } else {
+                None
+            },
         }
     }
     /// How many candidate configurations a solved candidate of assignment

@@ -16,6 +16,7 @@
 //!   homotopy continuation, as the reference.
 //! * [`bounds`]: exact rules computed per assignment (orientation cone,
 //!   vertical offsets, margin bounds).
+//! * [`invariants`]: rule G, rigid invariants of the locator centres.
 //! * [`symmetry`]: the quarter turns and the plate flip of the device.
 //! * [`work`]: units of work, cost estimates, shards.
 //! * [`engine`]: planning and the streaming parallel run.
@@ -31,6 +32,7 @@ pub mod engine;
 pub mod enumerate;
 pub mod faces;
 pub mod fixture;
+pub mod invariants;
 pub mod params;
 pub mod planted;
 pub mod pose;
