@@ -214,7 +214,7 @@ pub fn assignments(
                             let ordered: [Vec<_>; 4] = [0, 1, 2, 3].map(|i| lp[perm(i)].clone());
                             (
                                 Some(vertical_offsets(&cone, &ordered, eps)),
-                                RigidInvariants::new(&ordered, eps),
+                                RigidInvariants::new(&cone, &ordered, eps),
                             )
                         }
                         _ => (None, None),

@@ -236,6 +236,13 @@ impl CandidateScan<'_> {
         }
     }
 
+    /// Rule G's δ-free cross constraints among the locators placed so
+    /// far.
+    fn crosses_ok(&self, base: &[Point3]) -> bool {
+        self.invariants
+            .is_none_or(|inv| inv.crosses_ok(base, base.len()))
+    }
+
     fn keep_second(&self, [x, y, h]: [i64; 3]) -> bool {
         (x, y) != (0, 0)
             && (!self.quadrant || crate::symmetry::canonical_offset(x, y))
@@ -346,6 +353,7 @@ impl CandidateScan<'_> {
                 && (x, y) != (x2, y2)
                 && self.z_ok(0, 2, z3)
                 && self.z_ok(1, 2, z3 - z2)
+                && self.crosses_ok(&[c1, c2, g.point(x, y, z3)])
         };
         match self.ranges {
             None => {
@@ -437,6 +445,9 @@ impl CandidateScan<'_> {
                     ];
                     for [x, y] in cells {
                         let p = g.point(x, y, 0.0);
+                        if !self.crosses_ok(&[c1, c2, c3, p]) {
+                            continue;
+                        }
                         let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
                         for w in &window {
                             intersect(&mut z, &[*w]);
@@ -488,6 +499,9 @@ impl CandidateScan<'_> {
                 ];
                 for [x, y] in cells {
                     let p = g.point(x, y, 0.0);
+                    if !self.crosses_ok(&[c1, c2, p]) {
+                        continue;
+                    }
                     let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
                     for w in &window {
                         intersect(&mut z, &[*w]);
@@ -564,6 +578,9 @@ impl CandidateScan<'_> {
                             return;
                         }
                         let p = g.point(x, y, 0.0);
+                        if !self.crosses_ok(&[c1, c2, c3, p]) {
+                            continue;
+                        }
                         let lo = self.delta_floor(h2.max(0), h4.max(0));
                         let drop = h4 as Real * g.step;
                         let mut z = delta_spans(&shells, p.x, p.y, drop, lo, self.eps);

@@ -21,6 +21,7 @@
 //! δ set with one or two intervals. docs/theory.md, "Rule G", has the
 //! proof.
 
+use crate::bounds::UpCone;
 use ics_core::math::{Point3, Real, Vector3};
 
 /// The edge pairs `((i, j), (k, l))` of the three disjoint-edge dot
@@ -36,6 +37,79 @@ pub struct RigidInvariants {
     pub volume: (Real, Real),
     /// `(g_j − g_i)·(g_l − g_k)` for the pairs of [`EDGE_PAIRS`].
     pub dots: [(Real, Real); 3],
+    /// `(g_j − g_i)·(g_k − g_i)` for the corners of [`CORNERS`].
+    pub corner_dots: [(Real, Real); 12],
+    /// Rule G with rule O: `u · ((g_j − g_i) × (g_l − g_k))` for the
+    /// triangles of [`TRIANGLES`] (edges `ij`, `ik`) and then the pairs of
+    /// [`EDGE_PAIRS`], `u` in the up cone; in the world it is the 2D cross
+    /// product of the horizontal hole offsets (δ and the heights cancel).
+    pub crosses: [(Real, Real); 7],
+}
+
+/// The corners `(i, j, k)` of the corner dot products
+/// `(c_j − c_i)·(c_k − c_i)`, `j < k`.
+pub const CORNERS: [(usize, usize, usize); 12] = [
+    (0, 1, 2),
+    (0, 1, 3),
+    (0, 2, 3),
+    (1, 0, 2),
+    (1, 0, 3),
+    (1, 2, 3),
+    (2, 0, 1),
+    (2, 0, 3),
+    (2, 1, 3),
+    (3, 0, 1),
+    (3, 0, 2),
+    (3, 1, 2),
+];
+
+/// The triangles `(i, j, k)` of the locator tetrahedron, `i < j < k`.
+pub const TRIANGLES: [(usize, usize, usize); 4] = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)];
+
+/// The edges `((i, j), (k, l))` of the seven cross constraints of
+/// [`RigidInvariants::crosses`].
+pub fn cross_edges(m: usize) -> ((usize, usize), (usize, usize)) {
+    if m < 4 {
+        let (i, j, k) = TRIANGLES[m];
+        ((i, j), (i, k))
+    } else {
+        EDGE_PAIRS[m - 4]
+    }
+}
+
+/// The smallest squared distance from `m` to the convex planar polygon
+/// `poly` (at least three vertices).
+fn dist2_to_polygon(m: &Point3, poly: &[Point3]) -> Real {
+    let n = poly.len();
+    // Newell's normal.
+    let mut nrm = Vector3::zeros();
+    for k in 0..n {
+        nrm += poly[k].coords.cross(&poly[(k + 1) % n].coords);
+    }
+    let seg = |a: &Point3, b: &Point3| -> Real {
+        let ab = b - a;
+        let l = ab.norm_squared();
+        let t = if l > 0.0 {
+            ((m - a).dot(&ab) / l).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (a + ab * t - m).norm_squared()
+    };
+    let edges = (0..n).map(|k| seg(&poly[k], &poly[(k + 1) % n]));
+    let nn = nrm.norm();
+    if nn > 0.0 {
+        let nu = nrm / nn;
+        let inside = (0..n).all(|k| {
+            let (a, b) = (poly[k], poly[(k + 1) % n]);
+            (b - a).cross(&(m - a)).dot(&nu) >= 0.0
+        });
+        if inside {
+            let d = (m - poly[0]).dot(&nu);
+            return d * d;
+        }
+    }
+    edges.fold(Real::INFINITY, Real::min)
 }
 
 fn volume(g: &[Point3; 4]) -> Real {
@@ -104,7 +178,7 @@ impl RigidInvariants {
     /// module documentation), each widened by its share of `eps`, a length
     /// slack: `3 eps L²` for the volume and `2 eps L` for the dot products,
     /// with `L` the largest distance between two loop vertices.
-    pub fn new(loops: &[Vec<Point3>; 4], eps: Real) -> Option<Self> {
+    pub fn new(cone: &UpCone, loops: &[Vec<Point3>; 4], eps: Real) -> Option<Self> {
         if loops.iter().any(|l| l.is_empty()) {
             return None;
         }
@@ -131,10 +205,79 @@ impl RigidInvariants {
                 }
             }
         }
+        // Corners: (g_j − g_i)·(g_k − g_i) = |g_i − m|² − |g_j − g_k|²/4,
+        // m the midpoint of g_j g_k: the maximum at vertices (convex in
+        // g_i, bilinear in g_j, g_k), the minimum over g_i by the distance
+        // from m to the loop.
+        let mut corner_dots = [(Real::INFINITY, Real::NEG_INFINITY); 12];
+        for (r, &(i, j, k)) in corner_dots.iter_mut().zip(CORNERS.iter()) {
+            for &b in &loops[j] {
+                for &c in &loops[k] {
+                    let m = Point3::from((b.coords + c.coords) * 0.5);
+                    let q = (b - c).norm_squared() / 4.0;
+                    for &a in &loops[i] {
+                        r.1 = r.1.max((b - a).dot(&(c - a)));
+                    }
+                    r.0 = r.0.min(dist2_to_polygon(&m, &loops[i]) - q);
+                }
+            }
+        }
+        let mut crosses = [(Real::INFINITY, Real::NEG_INFINITY); 7];
+        let mut pts = [Point3::origin(); 4];
+        for (m, r) in crosses.iter_mut().enumerate() {
+            let ((i, j), (k, l)) = cross_edges(m);
+            let used: Vec<usize> = {
+                let mut v = vec![i, j, k, l];
+                v.sort_unstable();
+                v.dedup();
+                v
+            };
+            // Every vertex combination of the loops involved.
+            let mut idx = vec![0usize; used.len()];
+            loop {
+                for (t, &u) in used.iter().enumerate() {
+                    pts[u] = loops[u][idx[t]];
+                }
+                let x = (pts[j] - pts[i]).cross(&(pts[l] - pts[k]));
+                let up = cone.support(&x).unwrap_or(x.norm());
+                let down = cone.support(&-x).unwrap_or(x.norm());
+                *r = (r.0.min(-down), r.1.max(up));
+                let mut t = 0;
+                while t < used.len() {
+                    idx[t] += 1;
+                    if idx[t] < loops[used[t]].len() {
+                        break;
+                    }
+                    idx[t] = 0;
+                    t += 1;
+                }
+                if t == used.len() {
+                    break;
+                }
+            }
+        }
         let (wv, wd) = (3.0 * eps * len * len + eps, 2.0 * eps * len + eps);
         Some(RigidInvariants {
             volume: (vol.0 - wv, vol.1 + wv),
             dots: dots.map(|(l, h)| (l - wd, h + wd)),
+            corner_dots: corner_dots.map(|(l, h)| (l - wd, h + wd)),
+            crosses: crosses.map(|(l, h)| (l - wd, h + wd)),
+        })
+    }
+
+    /// Rule G's cross constraints among the locators placed so far
+    /// (`placed` of them, in order): the 2D cross products of the
+    /// horizontal offsets of `base` against [`RigidInvariants::crosses`].
+    /// δ-free, so they can be tested as soon as their locators are placed.
+    pub fn crosses_ok(&self, base: &[Point3], placed: usize) -> bool {
+        (0..7).all(|m| {
+            let ((i, j), (k, l)) = cross_edges(m);
+            if i.max(j).max(k).max(l) >= placed {
+                return true;
+            }
+            let (p, q) = (base[j] - base[i], base[l] - base[k]);
+            let x = p.x * q.y - p.y * q.x;
+            x >= self.crosses[m].0 && x <= self.crosses[m].1
         })
     }
 
@@ -158,8 +301,12 @@ impl RigidInvariants {
             b: s1 * d2.cross(&d3).dot(&e) + s2 * d3.cross(&d1).dot(&e) + s3 * d1.cross(&d2).dot(&e),
             c: d1.dot(&d2.cross(&d3)),
         };
-        let mut constraints = [(vol, self.volume); 4];
-        for (k, ((i, j), (a, b))) in EDGE_PAIRS.into_iter().enumerate() {
+        let mut constraints = [(vol, self.volume); 16];
+        let pairs = EDGE_PAIRS
+            .into_iter()
+            .zip(self.dots)
+            .chain(CORNERS.into_iter().zip(self.corner_dots).map(|((i, j, k), r)| (((i, j), (i, k)), r)));
+        for (k, (((i, j), (a, b)), range)) in pairs.enumerate() {
             let (p, sp) = edge(i, j);
             let (q, sq) = edge(a, b);
             let f = Quadratic {
@@ -176,10 +323,10 @@ impl RigidInvariants {
                         b: -f.b,
                         c: -f.c,
                     },
-                    (-self.dots[k].1, -self.dots[k].0),
+                    (-range.1, -range.0),
                 )
             } else {
-                (f, self.dots[k])
+                (f, range)
             };
             constraints[k + 1] = (f, r);
         }
@@ -240,7 +387,8 @@ mod tests {
                     .map(|_| c + u * rng.uniform(-1.0, 1.0) + v * rng.uniform(-1.0, 1.0))
                     .collect()
             });
-            let inv = RigidInvariants::new(&loops, 1e-12).unwrap();
+            let cone = UpCone::new(&[Vector3::z(); 4], &[false; 4]);
+            let inv = RigidInvariants::new(&cone, &loops, 1e-12).unwrap();
             // A point of each loop's convex hull.
             let g: [Point3; 4] = std::array::from_fn(|i| {
                 let w: Vec<Real> = loops[i].iter().map(|_| rng.uniform(0.0, 1.0)).collect();
