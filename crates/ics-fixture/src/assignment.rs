@@ -214,7 +214,15 @@ pub fn assignments(
                             let ordered: [Vec<_>; 4] = [0, 1, 2, 3].map(|i| lp[perm(i)].clone());
                             (
                                 Some(vertical_offsets(&cone, &ordered, eps)),
-                                RigidInvariants::new(&cone, &ordered, eps),
+                                // A type I split without the smallest face
+                                // on plate 1 is a plate flip, never scanned
+                                // with the reductions (the only runs that
+                                // use rule G).
+                                if kind == FixtureType::I && split[0] {
+                                    None
+                                } else {
+                                    RigidInvariants::new(&cone, &ordered, eps)
+                                },
                             )
                         }
                         _ => (None, None),

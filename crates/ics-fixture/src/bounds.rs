@@ -123,6 +123,68 @@ impl UpCone {
     }
 }
 
+/// [`UpCone::support`] with the polygon's vertices computed once: the same
+/// candidate points (`ŵ`, the arcs' critical points, the vertices), so the
+/// same values, without allocating per call (rule G evaluates it at every
+/// vertex combination of the loops).
+#[derive(Clone, Debug)]
+pub struct ConeSupport<'a> {
+    cone: &'a UpCone,
+    vertices: Vec<Vector3>,
+}
+
+impl<'a> ConeSupport<'a> {
+    /// Precompute the vertices of `cone` that lie in it.
+    pub fn new(cone: &'a UpCone) -> Self {
+        let a = &cone.normals;
+        let mut vertices = Vec::new();
+        for i in 0..a.len() {
+            for j in (i + 1)..a.len() {
+                let c = a[i].cross(&a[j]);
+                let m = c.norm();
+                if m > 1e-15 {
+                    for d in [c / m, -c / m] {
+                        if cone.contains(&d) {
+                            vertices.push(d);
+                        }
+                    }
+                }
+            }
+        }
+        ConeSupport { cone, vertices }
+    }
+
+    /// `max u · w` over the polygon; `None` when no candidate lies in it.
+    pub fn support(&self, w: &Vector3) -> Option<Real> {
+        let mut best: Option<Real> = None;
+        let mut take = |u: &Vector3| {
+            let v = u.dot(w);
+            best = Some(best.map_or(v, |b: Real| b.max(v)));
+        };
+        let n = w.norm();
+        if n > 0.0 {
+            let d = w / n;
+            if self.cone.contains(&d) {
+                take(&d);
+            }
+        }
+        for a in &self.cone.normals {
+            let v = w - a * a.dot(w);
+            let m = v.norm();
+            if m > 0.0 {
+                let d = v / m;
+                if self.cone.contains(&d) {
+                    take(&d);
+                }
+            }
+        }
+        for d in &self.vertices {
+            take(d);
+        }
+        best
+    }
+}
+
 /// Rule H: for each ordered pair `(i, j)`, an interval `[lo, hi]` holding
 /// the world height difference `z(c_j) − z(c_i) = u · (g_j − g_i)` of any
 /// fixture, with `g_i` in the centre loop `loops[i]` of face `i` and `u`
@@ -273,6 +335,11 @@ mod tests {
             let plate2 = [false, rng.next_f64() < 0.5, true, rng.next_f64() < 0.5];
             let cone = UpCone::new(&n, &plate2);
             let w = rng.unit3() * rng.uniform(0.5, 3.0);
+            assert_eq!(
+                ConeSupport::new(&cone).support(&w),
+                cone.support(&w),
+                "the precomputed support agrees"
+            );
             let exact = cone.support_point(&w).map(|(v, u)| {
                 // Attained inside the polygon: so it is not an overestimate.
                 assert!(cone.normals.iter().all(|a| a.dot(&u) >= -1e-9));

@@ -21,7 +21,7 @@
 //! δ set with one or two intervals. docs/theory.md, "Rule G", has the
 //! proof.
 
-use crate::bounds::UpCone;
+use crate::bounds::{ConeSupport, UpCone};
 use ics_core::math::{Point3, Real, Vector3};
 
 /// The edge pairs `((i, j), (k, l))` of the three disjoint-edge dot
@@ -222,6 +222,7 @@ impl RigidInvariants {
                 }
             }
         }
+        let support = ConeSupport::new(cone);
         let mut crosses = [(Real::INFINITY, Real::NEG_INFINITY); 7];
         let mut pts = [Point3::origin(); 4];
         for (m, r) in crosses.iter_mut().enumerate() {
@@ -239,8 +240,8 @@ impl RigidInvariants {
                     pts[u] = loops[u][idx[t]];
                 }
                 let x = (pts[j] - pts[i]).cross(&(pts[l] - pts[k]));
-                let up = cone.support(&x).unwrap_or(x.norm());
-                let down = cone.support(&-x).unwrap_or(x.norm());
+                let up = support.support(&x).unwrap_or(x.norm());
+                let down = support.support(&-x).unwrap_or(x.norm());
                 *r = (r.0.min(-down), r.1.max(up));
                 let mut t = 0;
                 while t < used.len() {

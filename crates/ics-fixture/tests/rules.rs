@@ -120,3 +120,83 @@ fn rules_and_symmetry_keep_every_fixture_of_random_parts() {
     let n = nonempty.into_inner();
     assert!(n >= 2, "only {n} random parts had fixtures");
 }
+
+/// Rule G alone, candidate by candidate: every candidate of the scan
+/// without rule G that has a fixture pose is kept by the scan with it, the
+/// rule only removes candidates, and it removes some (on the block of
+/// issue 15, and on seeded random parts with finely spaced holes).
+#[test]
+fn rule_g_keeps_every_candidate_with_a_fixture() {
+    use ics_fixture::enumerate::{check_pose, pose_problem, CheckContext};
+    use ics_fixture::pose::solve_pose;
+    let block = ics_io::load_polyhedron(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/parts/block.stl"
+    ))
+    .unwrap()
+    .1;
+    let block_params = FixtureParams {
+        grid: 3,
+        heights: 6,
+        pitch: 25.0,
+        height_step: 10.0,
+        locator_radius: 6.0,
+        ..FixtureParams::default()
+    };
+    let mut cases = vec![(block, block_params)];
+    let mut seed = 40;
+    while cases.len() < 3 {
+        seed += 1;
+        if let Some(part) = random_part(seed) {
+            let p = FixtureParams {
+                grid: 3,
+                heights: 3,
+                pitch: 0.6,
+                height_step: 0.35,
+                locator_radius: 0.2,
+                ..FixtureParams::default()
+            };
+            cases.push((part, p));
+        }
+    }
+    let opts = SearchOptions::default();
+    for (n, (part, p)) in cases.iter().enumerate() {
+        let run = RunOptions::for_pruning(Pruning::Full);
+        let planned = plan(part, p, &opts, &run).unwrap();
+        let ctx = CheckContext::new(part, p);
+        let (mut with, mut without, mut with_fixture) = (0u64, 0u64, 0u64);
+        for &u in &planned.order {
+            let unit = &planned.units[u];
+            let a = &planned.asg[unit.asg as usize];
+            let scan = planned.scan(unit.asg as usize);
+            let plain = ics_fixture::candidates::CandidateScan {
+                invariants: None,
+                ..scan
+            };
+            let mut kept = std::collections::BTreeSet::new();
+            scan.for_each(unit.l2, &mut |c| {
+                kept.insert(format!("{:?}", c.locators));
+            });
+            with += kept.len() as u64;
+            plain.for_each(unit.l2, &mut |c| {
+                without += 1;
+                let key = format!("{:?}", c.locators);
+                let fixture = solve_pose(&pose_problem(a, c))
+                    .iter()
+                    .any(|s| check_pose(&ctx, a, c, s).is_some());
+                if fixture {
+                    with_fixture += 1;
+                    assert!(kept.contains(&key), "case {n}: rule G dropped {key}");
+                }
+                kept.remove(&key);
+            });
+            assert!(kept.is_empty(), "case {n}: rule G added candidates");
+        }
+        assert!(with_fixture > 0, "case {n}: no fixture at all");
+        assert!(
+            n > 0 || with * 2 < without,
+            "case {n}: rule G kept {with} of {without} candidates"
+        );
+        eprintln!("case {n}: rule G keeps {with} of {without} candidates ({with_fixture} with a fixture)");
+    }
+}
