@@ -34,7 +34,7 @@ use std::time::{Duration, Instant};
 /// How to run an enumeration (beyond [`SearchOptions`]).
 #[derive(Clone, Copy, Debug)]
 pub struct RunOptions<'a> {
-    /// The exact rules O and H (with `Pruning::Full`) and the symmetry
+    /// The exact rules O, H, G and U (with `Pruning::Full`) and the symmetry
     /// reduction (quarter turns, plate flip). Off: the thesis's algorithm,
     /// every candidate of the pruning mode solved.
     pub reductions: bool,

@@ -47,7 +47,7 @@ pub struct FixtureCounts {
     /// (`--table-counts`).
     pub candidates_full: Option<u64>,
     /// Configurations meeting every test of the run's pruning mode before
-    /// the pose solve (with `full`: P+S and the exact rules O and H), the
+    /// the pose solve (with `full`: P+S and the exact rules O, H, G and U), the
     /// symmetric images included.
     pub candidates: u64,
     /// Pose systems solved: one per candidate, up to the symmetry of the

@@ -44,6 +44,14 @@ pub struct RigidInvariants {
     /// [`EDGE_PAIRS`], `u` in the up cone; in the world it is the 2D cross
     /// product of the horizontal hole offsets (δ and the heights cancel).
     pub crosses: [(Real, Real); 7],
+    /// Rule U: `[k][i]` the range of `a_k · g` over loop `i`, `a_k` the
+    /// up cone's constraint directions (`±n_k`).
+    pub up_faces: [[(Real, Real); 4]; 4],
+    /// The slack added to the volume range (also used for rule U's sign
+    /// windows).
+    pub volume_slack: Real,
+    /// Rule U's slack per unit of `Σ|κ_i|` (a length).
+    pub eps: Real,
 }
 
 /// The corners `(i, j, k)` of the corner dot products
@@ -258,7 +266,20 @@ impl RigidInvariants {
             }
         }
         let (wv, wd) = (3.0 * eps * len * len + eps, 2.0 * eps * len + eps);
+        let mut up_faces = [[(Real::INFINITY, Real::NEG_INFINITY); 4]; 4];
+        for (k, row) in up_faces.iter_mut().enumerate() {
+            let a = cone.normals.get(k).copied().unwrap_or_else(Vector3::zeros);
+            for (i, r) in row.iter_mut().enumerate() {
+                for g in &loops[i] {
+                    let x = a.dot(&g.coords);
+                    *r = (r.0.min(x), r.1.max(x));
+                }
+            }
+        }
         Some(RigidInvariants {
+            up_faces,
+            volume_slack: wv,
+            eps,
             volume: (vol.0 - wv, vol.1 + wv),
             dots: dots.map(|(l, h)| (l - wd, h + wd)),
             corner_dots: corner_dots.map(|(l, h)| (l - wd, h + wd)),
@@ -338,6 +359,34 @@ impl RigidInvariants {
                 return;
             }
         }
+        // Rule U: e_z = Σ_j (N_j / V) (c_j − c_1) by Cramer's rule, N_j the
+        // determinant with column j replaced by e_z (δ-free: the δ e_z
+        // parts of the other columns meet the e_z column), so the part's
+        // up direction is u = Σ_j (N_j / V)(g_j − g_1) and each cone
+        // constraint a_k · u > 0 needs S_k / V > 0, S_k = Σ_i κ_i a_k · g_i.
+        let n = [d2.cross(&d3).dot(&e), d3.cross(&d1).dot(&e), d1.cross(&d2).dot(&e)];
+        let kappa = [-(n[0] + n[1] + n[2]), n[0], n[1], n[2]];
+        let eta = 2.0 * self.eps * kappa.iter().map(|k| k.abs()).sum::<Real>() + Real::MIN_POSITIVE;
+        let wv = self.volume_slack;
+        for row in &self.up_faces {
+            let (mut smin, mut smax) = (0.0, 0.0);
+            for (i, &(lo, hi)) in row.iter().enumerate() {
+                let (x, y) = (kappa[i] * lo, kappa[i] * hi);
+                smin += x.min(y);
+                smax += x.max(y);
+            }
+            let w = if smax < -eta {
+                vol.window(Real::NEG_INFINITY, wv)
+            } else if smin > eta {
+                vol.window(-wv, Real::INFINITY)
+            } else {
+                continue;
+            };
+            crate::candidates::intersect_spans(spans, &w);
+            if spans.is_empty() {
+                return;
+            }
+        }
     }
 }
 
@@ -378,7 +427,8 @@ mod tests {
     #[test]
     fn rigid_images_of_loop_points_pass_and_the_ranges_are_reached() {
         // Random loops; points inside them moved rigidly to a world with
-        // some centres split as base + δ e_z: the true δ is always kept.
+        // some centres split as base + δ e_z and an up cone holding the
+        // rotation's up direction: rules G and U keep the true δ.
         let mut rng = SplitMix64::new(5);
         for _ in 0..200 {
             let loops: [Vec<Point3>; 4] = std::array::from_fn(|_| {
@@ -388,7 +438,21 @@ mod tests {
                     .map(|_| c + u * rng.uniform(-1.0, 1.0) + v * rng.uniform(-1.0, 1.0))
                     .collect()
             });
-            let cone = UpCone::new(&[Vector3::z(); 4], &[false; 4]);
+            let rot = rotation(&mut rng);
+            // A cone holding this rotation's up direction u = Rᵀ e_z, with
+            // some faces on plate 2 (constraint −n · u ≥ 0).
+            let u = rot.transpose() * Vector3::z();
+            let plate2: [bool; 4] = std::array::from_fn(|i| i as i64 >= 2 + rng.int(0, 1));
+            let normals: [Vector3; 4] = std::array::from_fn(|i| {
+                let a = (u + rng.unit3() * 0.9).normalize();
+                if plate2[i] {
+                    -a
+                } else {
+                    a
+                }
+            });
+            let cone = UpCone::new(&normals, &plate2);
+            assert!(cone.normals.iter().all(|a| a.dot(&u) >= 0.0));
             let inv = RigidInvariants::new(&cone, &loops, 1e-12).unwrap();
             // A point of each loop's convex hull.
             let g: [Point3; 4] = std::array::from_fn(|i| {
@@ -402,10 +466,8 @@ mod tests {
                         .sum::<Vector3>(),
                 )
             });
-            let rot = rotation(&mut rng);
             let t = rng.unit3() * 5.0;
             let delta = rng.uniform(-3.0, 3.0);
-            let plate2: [bool; 4] = std::array::from_fn(|i| i as i64 >= 2 + rng.int(0, 1));
             let base: [Point3; 4] = std::array::from_fn(|i| {
                 let c = rot * g[i] + t;
                 if plate2[i] {
@@ -414,6 +476,7 @@ mod tests {
                     c
                 }
             });
+            assert!(inv.crosses_ok(&base, 4), "rule G's crosses reject a rigid image");
             let mut spans = vec![(Real::NEG_INFINITY, Real::INFINITY)];
             inv.delta_spans(&base, &plate2, &mut spans);
             assert!(
