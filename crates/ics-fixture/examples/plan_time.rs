@@ -15,11 +15,22 @@ fn main() {
             ..FixtureParams::default()
         };
         let t = Instant::now();
-        let _ = ics_fixture::assignment::assignments(&part, &params, ics_fixture::TypeSelection::Both);
+        let _ =
+            ics_fixture::assignment::assignments(&part, &params, ics_fixture::TypeSelection::Both);
         println!("assignments {:.3} s", t.elapsed().as_secs_f64());
         let t = Instant::now();
-        let p = plan(&part, &params, &SearchOptions::default(), &RunOptions::for_pruning(Pruning::Full)).unwrap();
+        let p = plan(
+            &part,
+            &params,
+            &SearchOptions::default(),
+            &RunOptions::for_pruning(Pruning::Full),
+        )
+        .unwrap();
         let first: Vec<u64> = p.order.iter().take(16).map(|&u| p.units[u].cost).collect();
-        println!("K={k}: plan {:.3} s, {} units, first costs {first:?}", t.elapsed().as_secs_f64(), p.units.len());
+        println!(
+            "K={k}: plan {:.3} s, {} units, first costs {first:?}",
+            t.elapsed().as_secs_f64(),
+            p.units.len()
+        );
     }
 }

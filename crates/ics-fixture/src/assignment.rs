@@ -4,8 +4,8 @@
 //! pruning.
 
 use crate::bounds::{margin_bound, vertical_offsets, UpCone};
-use crate::invariants::RigidInvariants;
 use crate::faces::{distance_ranges, equilibrium_subfaces, equilibrium_weights};
+use crate::invariants::RigidInvariants;
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::{ConvexPolyhedron, DistanceRange};
 use ics_core::math::{Real, Vector3};

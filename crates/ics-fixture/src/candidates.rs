@@ -19,12 +19,12 @@
 //! a common δ for all five shell constraints.
 
 use crate::fixture::Locator;
+use crate::invariants::RigidInvariants;
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::DistanceRange;
 use ics_core::lattice::{
     scan_shells2, scan_shells3, CircularShell, IndexBox, Lattice2, Lattice3, SphericalShell,
 };
-use crate::invariants::RigidInvariants;
 use ics_core::math::{Point2, Point3, Real};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -124,11 +124,6 @@ fn shell(c: Point3, r: &DistanceRange) -> SphericalShell {
 
 /// A union of closed intervals.
 type Spans = Vec<(Real, Real)>;
-
-/// Intersect a list of intervals with another, in place.
-pub(crate) fn intersect_spans(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
-    intersect(a, b)
-}
 
 fn intersect(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
     let mut out = Vec::with_capacity(a.len() + b.len());
@@ -354,6 +349,9 @@ impl CandidateScan<'_> {
                 && self.z_ok(0, 2, z3)
                 && self.z_ok(1, 2, z3 - z2)
                 && self.crosses_ok(&[c1, c2, g.point(x, y, z3)])
+                && self
+                    .invariants
+                    .is_none_or(|inv| inv.plate1_triangle_ok(&[c1, c2, g.point(x, y, z3)]))
         };
         match self.ranges {
             None => {

@@ -139,19 +139,17 @@ struct Quadratic {
 
 impl Quadratic {
     /// The δ set where `lo ≤ a δ² + b δ + c ≤ hi`, as at most two closed
-    /// intervals (for `a ≥ 0`, the only case here).
-    fn window(&self, lo: Real, hi: Real) -> Vec<(Real, Real)> {
+    /// intervals (for `a ≥ 0`, the only case here): the intervals and how
+    /// many there are.
+    fn window(&self, lo: Real, hi: Real) -> ([(Real, Real); 2], usize) {
         let Quadratic { a, b, c } = *self;
+        const ALL: (Real, Real) = (Real::NEG_INFINITY, Real::INFINITY);
         if a == 0.0 {
             if b == 0.0 {
-                return if c >= lo && c <= hi {
-                    vec![(Real::NEG_INFINITY, Real::INFINITY)]
-                } else {
-                    Vec::new()
-                };
+                return ([ALL; 2], (c >= lo && c <= hi) as usize);
             }
             let (x, y) = ((lo - c) / b, (hi - c) / b);
-            return vec![(x.min(y), x.max(y))];
+            return ([(x.min(y), x.max(y)), ALL], 1);
         }
         // a > 0: {f ≤ hi} is an interval, {f ≥ lo} its complement's
         // closure outside the roots of f = lo.
@@ -163,22 +161,39 @@ impl Quadratic {
             })
         };
         let Some((h0, h1)) = roots(hi) else {
-            return Vec::new();
+            return ([ALL; 2], 0);
         };
         match roots(lo) {
-            None => vec![(h0, h1)],
+            None => ([(h0, h1), ALL], 1),
             Some((l0, l1)) => {
-                let mut out = Vec::with_capacity(2);
+                let mut out = [ALL; 2];
+                let mut n = 0;
                 if h0 <= l0 {
-                    out.push((h0, l0));
+                    out[n] = (h0, l0);
+                    n += 1;
                 }
                 if l1 <= h1 {
-                    out.push((l1, h1));
+                    out[n] = (l1, h1);
+                    n += 1;
                 }
-                out
+                (out, n)
             }
         }
     }
+}
+
+/// Intersect `spans` with the union `w` in place (`buf` is scratch space).
+fn intersect_into(spans: &mut Vec<(Real, Real)>, w: &[(Real, Real)], buf: &mut Vec<(Real, Real)>) {
+    buf.clear();
+    for &(l1, h1) in spans.iter() {
+        for &(l2, h2) in w {
+            let (l, h) = (l1.max(l2), h1.min(h2));
+            if l <= h {
+                buf.push((l, h));
+            }
+        }
+    }
+    std::mem::swap(spans, buf);
 }
 
 impl RigidInvariants {
@@ -287,6 +302,19 @@ impl RigidInvariants {
         })
     }
 
+    /// Rule G's corner dot products of a triangle of locators 1–3 that are
+    /// all on plate 1 (δ-free: type II before locator 4 is scanned).
+    pub fn plate1_triangle_ok(&self, base: &[Point3; 3]) -> bool {
+        CORNERS
+            .iter()
+            .zip(&self.corner_dots)
+            .filter(|((i, j, k), _)| *i < 3 && *j < 3 && *k < 3)
+            .all(|(&(i, j, k), &(lo, hi))| {
+                let x = (base[j] - base[i]).dot(&(base[k] - base[i]));
+                x >= lo && x <= hi
+            })
+    }
+
     /// Rule G's cross constraints among the locators placed so far
     /// (`placed` of them, in order): the 2D cross products of the
     /// horizontal offsets of `base` against [`RigidInvariants::crosses`].
@@ -306,7 +334,12 @@ impl RigidInvariants {
     /// The δ set where the world centres `base[i] + δ e_z` (plate-2
     /// locators, `plate2[i]`) or `base[i]` (plate 1) have all four
     /// invariants in their ranges; intersected into `spans` in place.
-    pub fn delta_spans(&self, base: &[Point3; 4], plate2: &[bool; 4], spans: &mut Vec<(Real, Real)>) {
+    pub fn delta_spans(
+        &self,
+        base: &[Point3; 4],
+        plate2: &[bool; 4],
+        spans: &mut Vec<(Real, Real)>,
+    ) {
         let e = Vector3::z();
         // Each world edge c_j − c_i = (b_j − b_i) + s δ e_z with s in
         // {−1, 0, 1}.
@@ -324,10 +357,12 @@ impl RigidInvariants {
             c: d1.dot(&d2.cross(&d3)),
         };
         let mut constraints = [(vol, self.volume); 16];
-        let pairs = EDGE_PAIRS
-            .into_iter()
-            .zip(self.dots)
-            .chain(CORNERS.into_iter().zip(self.corner_dots).map(|((i, j, k), r)| (((i, j), (i, k)), r)));
+        let pairs = EDGE_PAIRS.into_iter().zip(self.dots).chain(
+            CORNERS
+                .into_iter()
+                .zip(self.corner_dots)
+                .map(|((i, j, k), r)| (((i, j), (i, k)), r)),
+        );
         for (k, (((i, j), (a, b)), range)) in pairs.enumerate() {
             let (p, sp) = edge(i, j);
             let (q, sq) = edge(a, b);
@@ -352,9 +387,10 @@ impl RigidInvariants {
             };
             constraints[k + 1] = (f, r);
         }
+        let mut buf = Vec::with_capacity(8);
         for (f, (lo, hi)) in constraints {
-            let w = f.window(lo, hi);
-            crate::candidates::intersect_spans(spans, &w);
+            let (w, n) = f.window(lo, hi);
+            intersect_into(spans, &w[..n], &mut buf);
             if spans.is_empty() {
                 return;
             }
@@ -364,7 +400,11 @@ impl RigidInvariants {
         // parts of the other columns meet the e_z column), so the part's
         // up direction is u = Σ_j (N_j / V)(g_j − g_1) and each cone
         // constraint a_k · u > 0 needs S_k / V > 0, S_k = Σ_i κ_i a_k · g_i.
-        let n = [d2.cross(&d3).dot(&e), d3.cross(&d1).dot(&e), d1.cross(&d2).dot(&e)];
+        let n = [
+            d2.cross(&d3).dot(&e),
+            d3.cross(&d1).dot(&e),
+            d1.cross(&d2).dot(&e),
+        ];
         let kappa = [-(n[0] + n[1] + n[2]), n[0], n[1], n[2]];
         let eta = 2.0 * self.eps * kappa.iter().map(|k| k.abs()).sum::<Real>() + Real::MIN_POSITIVE;
         let wv = self.volume_slack;
@@ -375,14 +415,14 @@ impl RigidInvariants {
                 smin += x.min(y);
                 smax += x.max(y);
             }
-            let w = if smax < -eta {
+            let (w, n) = if smax < -eta {
                 vol.window(Real::NEG_INFINITY, wv)
             } else if smin > eta {
                 vol.window(-wv, Real::INFINITY)
             } else {
                 continue;
             };
-            crate::candidates::intersect_spans(spans, &w);
+            intersect_into(spans, &w[..n], &mut buf);
             if spans.is_empty() {
                 return;
             }
@@ -411,7 +451,8 @@ mod tests {
             };
             let lo = rng.uniform(-4.0, 2.0);
             let hi = lo + rng.uniform(0.0, 4.0);
-            let w = f.window(lo, hi);
+            let (w, n) = f.window(lo, hi);
+            let w = &w[..n];
             for k in 0..2000 {
                 let x = -8.0 + 16.0 * k as Real / 1999.0;
                 let v = f.a * x * x + f.b * x + f.c;
@@ -419,7 +460,10 @@ mod tests {
                 let want = v >= lo && v <= hi;
                 // Near the boundary either answer is acceptable.
                 let near = (v - lo).abs() < 1e-6 || (v - hi).abs() < 1e-6;
-                assert!(near || inside == want, "{f:?} [{lo}, {hi}] at {x}: {v}, {w:?}");
+                assert!(
+                    near || inside == want,
+                    "{f:?} [{lo}, {hi}] at {x}: {v}, {w:?}"
+                );
             }
         }
     }
@@ -476,11 +520,16 @@ mod tests {
                     c
                 }
             });
-            assert!(inv.crosses_ok(&base, 4), "rule G's crosses reject a rigid image");
+            assert!(
+                inv.crosses_ok(&base, 4),
+                "rule G's crosses reject a rigid image"
+            );
             let mut spans = vec![(Real::NEG_INFINITY, Real::INFINITY)];
             inv.delta_spans(&base, &plate2, &mut spans);
             assert!(
-                spans.iter().any(|&(l, h)| delta >= l - 1e-9 && delta <= h + 1e-9),
+                spans
+                    .iter()
+                    .any(|&(l, h)| delta >= l - 1e-9 && delta <= h + 1e-9),
                 "true δ {delta} not in {spans:?}"
             );
             // A mirror image has the opposite volume: rejected whenever

@@ -197,6 +197,8 @@ fn rule_g_keeps_every_candidate_with_a_fixture() {
             n > 0 || with * 2 < without,
             "case {n}: rule G kept {with} of {without} candidates"
         );
-        eprintln!("case {n}: rule G keeps {with} of {without} candidates ({with_fixture} with a fixture)");
+        eprintln!(
+            "case {n}: rule G keeps {with} of {without} candidates ({with_fixture} with a fixture)"
+        );
     }
 }
