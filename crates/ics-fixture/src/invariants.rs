@@ -29,6 +29,12 @@ use ics_core::math::{Point3, Real, Vector3};
 pub const EDGE_PAIRS: [((usize, usize), (usize, usize)); 3] =
     [((0, 1), (2, 3)), ((0, 2), (1, 3)), ((0, 3), (1, 2))];
 
+/// Vertex combinations evaluated per invariant at most: beyond it (loops
+/// with many vertices, e.g. faces of a finely tessellated part) the
+/// invariant's range is left unbounded, which keeps the rule exact (it
+/// only prunes less) and the planning time bounded.
+pub const COMBO_BUDGET: usize = 20_000;
+
 /// Exact ranges of the rigid invariants over the centre loops of an
 /// assignment (in its locator order), widened by a slack.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -198,17 +204,38 @@ fn intersect_into(spans: &mut Vec<(Real, Real)>, w: &[(Real, Real)], buf: &mut V
 
 impl RigidInvariants {
     /// The exact ranges over the loops (every vertex combination; see the
-    /// module documentation), each widened by its share of `eps`, a length
+    /// module documentation; unbounded beyond [`COMBO_BUDGET`]
+    /// combinations), each widened by its share of `eps`, a length
     /// slack: `3 eps L²` for the volume and `2 eps L` for the dot products,
     /// with `L` the largest distance between two loop vertices.
     pub fn new(cone: &UpCone, loops: &[Vec<Point3>; 4], eps: Real) -> Option<Self> {
         if loops.iter().any(|l| l.is_empty()) {
             return None;
         }
-        let mut vol = (Real::INFINITY, Real::NEG_INFINITY);
-        let mut dots = [(Real::INFINITY, Real::NEG_INFINITY); 3];
+        const ALL: (Real, Real) = (Real::NEG_INFINITY, Real::INFINITY);
+        let combos = |used: &[usize]| -> usize {
+            used.iter()
+                .map(|&u| loops[u].len())
+                .fold(1usize, usize::saturating_mul)
+        };
         let mut len: Real = 0.0;
-        for &a in &loops[0] {
+        for i in 0..4 {
+            for j in (i + 1)..4 {
+                for a in &loops[i] {
+                    for b in &loops[j] {
+                        len = len.max((b - a).norm());
+                    }
+                }
+            }
+        }
+        let big = combos(&[0, 1, 2, 3]) > COMBO_BUDGET;
+        let mut vol = if big {
+            ALL
+        } else {
+            (Real::INFINITY, Real::NEG_INFINITY)
+        };
+        let mut dots = [vol; 3];
+        for &a in loops[0].iter().take(if big { 0 } else { usize::MAX }) {
             for &b in &loops[1] {
                 for &c in &loops[2] {
                     for &d in &loops[3] {
@@ -218,11 +245,6 @@ impl RigidInvariants {
                         for (k, r) in dots.iter_mut().enumerate() {
                             let x = dot(&g, k);
                             *r = (r.0.min(x), r.1.max(x));
-                        }
-                        for i in 0..4 {
-                            for j in (i + 1)..4 {
-                                len = len.max((g[j] - g[i]).norm());
-                            }
                         }
                     }
                 }
@@ -234,6 +256,10 @@ impl RigidInvariants {
         // from m to the loop.
         let mut corner_dots = [(Real::INFINITY, Real::NEG_INFINITY); 12];
         for (r, &(i, j, k)) in corner_dots.iter_mut().zip(CORNERS.iter()) {
+            if combos(&[i, j, k]) > COMBO_BUDGET {
+                *r = ALL;
+                continue;
+            }
             for &b in &loops[j] {
                 for &c in &loops[k] {
                     let m = Point3::from((b.coords + c.coords) * 0.5);
@@ -256,6 +282,10 @@ impl RigidInvariants {
                 v.dedup();
                 v
             };
+            if combos(&used) > COMBO_BUDGET {
+                *r = ALL;
+                continue;
+            }
             // Every vertex combination of the loops involved.
             let mut idx = vec![0usize; used.len()];
             loop {
@@ -466,6 +496,35 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn loops_beyond_the_budget_leave_the_four_loop_ranges_unbounded() {
+        // 12-gons: 12⁴ = 20,736 four-loop combinations (over the budget),
+        // 12³ = 1,728 three-loop ones (under it).
+        let loops: [Vec<Point3>; 4] = std::array::from_fn(|i| {
+            (0..12)
+                .map(|k| {
+                    let a = k as Real * std::f64::consts::TAU / 12.0;
+                    Point3::new(a.cos() + 3.0 * i as Real, a.sin(), i as Real)
+                })
+                .collect()
+        });
+        let cone = UpCone::new(&[Vector3::z(); 4], &[false; 4]);
+        let inv = RigidInvariants::new(&cone, &loops, 1e-12).unwrap();
+        assert!(inv.volume.0 == Real::NEG_INFINITY && inv.volume.1 == Real::INFINITY);
+        assert!(inv
+            .dots
+            .iter()
+            .all(|r| r.0 == Real::NEG_INFINITY && r.1 == Real::INFINITY));
+        assert!(inv
+            .corner_dots
+            .iter()
+            .all(|r| r.0.is_finite() && r.1.is_finite()));
+        assert!(inv.crosses[..4]
+            .iter()
+            .all(|r| r.0.is_finite() && r.1.is_finite()));
+        assert!(inv.crosses[4..].iter().all(|r| r.0 == Real::NEG_INFINITY));
     }
 
     #[test]
