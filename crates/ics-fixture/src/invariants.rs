@@ -1,25 +1,30 @@
-//! Rule G (issue 15): rigid invariants of the four locator centres.
+//! Rules G and U (issue 15): rigid invariants of the four locator
+//! centres, and the part's up direction read off them.
 //!
-//! A rotation keeps dot products and signed volumes, and a translation
-//! cancels in differences, so for every fixture the world centres `c_i`
-//! and the part-frame centres `g_i` (each in the centre loop `G_i` of its
-//! equilibrium sub-face) have
+//! A rotation keeps dot products, cross products and signed volumes, and a
+//! translation cancels in differences, so for every fixture the world
+//! centres `c_i` and the part-frame centres `g_i` (each in the centre loop
+//! `G_i` of its equilibrium sub-face) have
 //!
 //! * the same signed volume `det(c₂ − c₁, c₃ − c₁, c₄ − c₁) =
 //!   det(g₂ − g₁, g₃ − g₁, g₄ − g₁)` (a proper rotation has determinant
-//!   +1), and
+//!   +1);
 //! * the same dot products of the three pairs of disjoint edges,
-//!   `(c_j − c_i)·(c_l − c_k) = (g_j − g_i)·(g_l − g_k)` for
-//!   `{i, j, k, l} = {1, 2, 3, 4}`.
+//!   `(c_j − c_i)·(c_l − c_k) = (g_j − g_i)·(g_l − g_k)`, and of the twelve
+//!   corners `(c_j − c_i)·(c_k − c_i)`;
+//! * `((c_j − c_i) × (c_l − c_k))·e_z = u·((g_j − g_i) × (g_l − g_k))` with
+//!   `u = Rᵀ e_z` in the up cone of rule O; the world side is the 2D cross
+//!   product of the hole offsets (δ and the heights cancel).
 //!
-//! Each of these four functions is affine in each `g_i` separately (the
-//! determinant's terms with two `g₁` vanish), so over the product of the
-//! convex loops its minimum and maximum are reached at vertices: the
-//! ranges below are exact. In the world, the plate-2 centres are
-//! `b_i + δ e_z`, so each invariant is a polynomial of degree at most two
-//! in δ ([`RigidInvariants::delta_spans`]) and intersects the candidate's
-//! δ set with one or two intervals. docs/theory.md, "Rule G", has the
-//! proof.
+//! Each function is affine in each `g_i` separately (the corner dot is
+//! convex in its apex, handled by a distance), so over the product of the
+//! convex loops the ranges are exact from vertex combinations. In the
+//! world the plate-2 centres are `b_i + δ e_z`, so each invariant is a
+//! polynomial of degree at most two in δ ([`RigidInvariants::delta_spans`])
+//! and intersects the candidate's δ set with one or two intervals. Rule U:
+//! `u = Σ_j (N_j / V)(g_j − g_1)` by Cramer's rule, with δ-free `N_j`, so
+//! each cone constraint fixes the sign of the volume V. docs/theory.md,
+//! "Rule G" and "Rule U", has the proofs.
 
 use crate::bounds::{ConeSupport, UpCone};
 use ics_core::math::{Point3, Real, Vector3};
@@ -362,8 +367,10 @@ impl RigidInvariants {
     }
 
     /// The δ set where the world centres `base[i] + δ e_z` (plate-2
-    /// locators, `plate2[i]`) or `base[i]` (plate 1) have all four
-    /// invariants in their ranges; intersected into `spans` in place.
+    /// locators, `plate2[i]`) or `base[i]` (plate 1) have the volume, the
+    /// disjoint-edge and the corner dot products in their ranges and meet
+    /// rule U (the up direction `u = Σ_j (N_j / V)(g_j − g_1)` in the
+    /// cone); intersected into `spans` in place.
     pub fn delta_spans(
         &self,
         base: &[Point3; 4],

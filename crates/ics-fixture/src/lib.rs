@@ -16,7 +16,8 @@
 //!   homotopy continuation, as the reference.
 //! * [`bounds`]: exact rules computed per assignment (orientation cone,
 //!   vertical offsets, margin bounds).
-//! * [`invariants`]: rule G, rigid invariants of the locator centres.
+//! * [`invariants`]: rules G and U, rigid invariants of the locator centres
+//!   and the up direction read off them.
 //! * [`symmetry`]: the quarter turns and the plate flip of the device.
 //! * [`work`]: units of work, cost estimates, shards.
 //! * [`engine`]: planning and the streaming parallel run.
