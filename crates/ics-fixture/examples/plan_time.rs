@@ -1,4 +1,6 @@
-//! Time the planning of a block run and the first units (issue 15).
+//! Time the planning of a block run (issue 15): the face assignments with
+//! their rules, then the whole plan, for K = 3..8. Run from the
+//! repository root: `cargo run --release -p ics-fixture --example plan_time`.
 use ics_fixture::engine::{plan, RunOptions};
 use ics_fixture::{FixtureParams, Pruning, SearchOptions};
 use std::time::Instant;

@@ -1,6 +1,11 @@
 //! Why solved candidates yield no fixture (issue 15 profiling): classify
 //! every solved candidate of the block by the furthest check its best
-//! pose reaches.
+//! pose reaches. Run from the repository root:
+//! `cargo run --release -p ics-fixture --example profile_rejections 4`
+//! (the argument is K; the device is issue 15's: 25 mm pitch, 6 heights
+//! 10 mm apart, locator radius 6 mm). Stages: no real pose; every pose
+//! has a plate face turned the wrong way; a contact outside its face; the
+//! part outside the plates; not immobile; a fixture.
 use ics_core::math::{Point3, Vector3};
 use ics_fixture::engine::{plan, RunOptions};
 use ics_fixture::enumerate::{check_pose, plate_levels, pose_problem, CheckContext};
