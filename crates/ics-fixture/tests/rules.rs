@@ -1,9 +1,10 @@
 //! The exact rules and the symmetry reduction never drop a fixture: on
-//! random convex parts (seeded proptest), the planner with the rules O and
-//! H and the symmetry reduction, with the symmetry reduction alone (S), and
-//! the thesis's algorithm without either, all give exactly the fixtures of
-//! the naive enumeration (`naive`: every absolute hole and physical height,
-//! no pruning at all). Set `ICS_PROPTEST_CASES` to run more cases.
+//! random convex parts (seeded proptest), the planner with the rules O, H,
+//! G and U and the symmetry reduction, with the symmetry reduction alone
+//! (S), and the thesis's algorithm without either, all give exactly the
+//! fixtures of the naive enumeration (`naive`: every absolute hole and
+//! physical height, no pruning at all). Set `ICS_PROPTEST_CASES` to run
+//! more cases. Rules G and U are also checked candidate by candidate.
 
 mod naive;
 
