@@ -19,6 +19,7 @@
 //! a common δ for all five shell constraints.
 
 use crate::fixture::Locator;
+use crate::invariants::RigidInvariants;
 use crate::params::{FixtureParams, FixtureType};
 use ics_core::geometry::DistanceRange;
 use ics_core::lattice::{
@@ -124,7 +125,6 @@ fn shell(c: Point3, r: &DistanceRange) -> SphericalShell {
 /// A union of closed intervals.
 type Spans = Vec<(Real, Real)>;
 
-/// Intersect a list of intervals with another, in place.
 fn intersect(a: &mut Vec<(Real, Real)>, b: &[(Real, Real)]) {
     let mut out = Vec::with_capacity(a.len() + b.len());
     for &(l1, h1) in a.iter() {
@@ -186,6 +186,9 @@ pub struct CandidateScan<'a> {
     /// Quarter-turn symmetry: keep only locator-2 hole offsets with
     /// `x > 0, y ≥ 0` ([`canonical_offset`](crate::symmetry::canonical_offset)).
     pub quadrant: bool,
+    /// Rule G: ranges of the rigid invariants of the four centres
+    /// ([`RigidInvariants`]); `None` scans without them.
+    pub invariants: Option<&'a RigidInvariants>,
 }
 
 impl CandidateScan<'_> {
@@ -206,6 +209,7 @@ impl CandidateScan<'_> {
             min_gap,
             offsets_z: None,
             quadrant: false,
+            invariants: None,
         }
     }
 
@@ -225,6 +229,13 @@ impl CandidateScan<'_> {
             Some(z) => (z[i][j].0 + zi + drop, z[i][j].1 + zi + drop),
             None => (Real::NEG_INFINITY, Real::INFINITY),
         }
+    }
+
+    /// Rule G's δ-free cross constraints among the locators placed so
+    /// far.
+    fn crosses_ok(&self, base: &[Point3]) -> bool {
+        self.invariants
+            .is_none_or(|inv| inv.crosses_ok(base, base.len()))
     }
 
     fn keep_second(&self, [x, y, h]: [i64; 3]) -> bool {
@@ -337,6 +348,10 @@ impl CandidateScan<'_> {
                 && (x, y) != (x2, y2)
                 && self.z_ok(0, 2, z3)
                 && self.z_ok(1, 2, z3 - z2)
+                && self.crosses_ok(&[c1, c2, g.point(x, y, z3)])
+                && self
+                    .invariants
+                    .is_none_or(|inv| inv.plate1_triangle_ok(&[c1, c2, g.point(x, y, z3)]))
         };
         match self.ranges {
             None => {
@@ -428,9 +443,15 @@ impl CandidateScan<'_> {
                     ];
                     for [x, y] in cells {
                         let p = g.point(x, y, 0.0);
+                        if !self.crosses_ok(&[c1, c2, c3, p]) {
+                            continue;
+                        }
                         let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
                         for w in &window {
                             intersect(&mut z, &[*w]);
+                        }
+                        if let (Some(inv), false) = (self.invariants, z.is_empty()) {
+                            inv.delta_spans(&[c1, c2, c3, p], &[false, false, false, true], &mut z);
                         }
                         if !z.is_empty() {
                             emit(x, y);
@@ -476,6 +497,9 @@ impl CandidateScan<'_> {
                 ];
                 for [x, y] in cells {
                     let p = g.point(x, y, 0.0);
+                    if !self.crosses_ok(&[c1, c2, p]) {
+                        continue;
+                    }
                     let mut z = delta_spans(&shells, p.x, p.y, 0.0, lo, self.eps);
                     for w in &window {
                         intersect(&mut z, &[*w]);
@@ -552,6 +576,9 @@ impl CandidateScan<'_> {
                             return;
                         }
                         let p = g.point(x, y, 0.0);
+                        if !self.crosses_ok(&[c1, c2, c3, p]) {
+                            continue;
+                        }
                         let lo = self.delta_floor(h2.max(0), h4.max(0));
                         let drop = h4 as Real * g.step;
                         let mut z = delta_spans(&shells, p.x, p.y, drop, lo, self.eps);
@@ -561,6 +588,10 @@ impl CandidateScan<'_> {
                             self.z_window(1, 3, c2.z, drop),
                         ] {
                             intersect(&mut z, &[w]);
+                        }
+                        if let (Some(inv), false) = (self.invariants, z.is_empty()) {
+                            let b4 = g.point(x, y, -drop);
+                            inv.delta_spans(&[c1, c2, c3, b4], &[false, false, true, true], &mut z);
                         }
                         if !z.is_empty() {
                             emit(x, y, h4);

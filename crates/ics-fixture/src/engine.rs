@@ -34,7 +34,7 @@ use std::time::{Duration, Instant};
 /// How to run an enumeration (beyond [`SearchOptions`]).
 #[derive(Clone, Copy, Debug)]
 pub struct RunOptions<'a> {
-    /// The exact rules O and H (with `Pruning::Full`) and the symmetry
+    /// The exact rules O, H, G and U (with `Pruning::Full`) and the symmetry
     /// reduction (quarter turns, plate flip). Off: the thesis's algorithm,
     /// every candidate of the pruning mode solved.
     pub reductions: bool,
@@ -124,6 +124,11 @@ impl Plan {
                 None
             },
             quadrant: self.reductions,
+            invariants: if self.reductions && self.pruning == Pruning::Full {
+                a.invariants.as_ref()
+            } else {
+                None
+            },
         }
     }
     /// How many candidate configurations a solved candidate of assignment
