@@ -8,4 +8,7 @@ pub enum GripperError {
     /// A parameter is out of range.
     #[error("invalid gripper parameter: {0}")]
     InvalidParameter(String),
+    /// The caller stopped the computation (a set cancel flag).
+    #[error("cancelled")]
+    Cancelled,
 }

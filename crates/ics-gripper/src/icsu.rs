@@ -56,6 +56,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// An affine function `c + a · η` of the relative heights.
@@ -722,6 +723,28 @@ impl IcsuGraph {
         cages: bool,
         progress: &(dyn Fn(usize) + Sync),
     ) -> Self {
+        let never = AtomicBool::new(false);
+        match Self::build_cancellable(part, params, model, margin, cages, progress, &never) {
+            Some(g) => g,
+            None => unreachable!("a build whose cancel flag is never set completes"),
+        }
+    }
+
+    /// [`IcsuGraph::build`] that stops early, returning `None`, once
+    /// `cancel` is set (checked by every parallel work item of each stage:
+    /// the triples of a face quadruple, a triple's certificates, a pair of
+    /// triples' switches).
+    #[allow(clippy::too_many_arguments)]
+    pub fn build_cancellable(
+        part: &ConvexPolyhedron,
+        params: &GripperParams,
+        model: crate::exact::IcsModel,
+        margin: Real,
+        cages: bool,
+        progress: &(dyn Fn(usize) + Sync),
+        cancel: &AtomicBool,
+    ) -> Option<Self> {
+        let stop = || cancel.load(Ordering::Relaxed);
         let t0 = Instant::now();
         let nf = part.face_count();
         let mut quads = Vec::new();
@@ -751,6 +774,9 @@ impl IcsuGraph {
                 let mut out = Vec::new();
                 let mut cg = Vec::new();
                 let mut n = 0;
+                if stop() {
+                    return (out, cg, n);
+                }
                 for_each_candidate(part, q, params, Pruning::Full, |cells| {
                     n += 1;
                     if let Some(t) = PinTriple::new(qi, q, cells, params) {
@@ -763,6 +789,9 @@ impl IcsuGraph {
                 (out, cg, n)
             })
             .collect();
+        if stop() {
+            return None;
+        }
         let candidates = per.iter().map(|p| p.2).sum();
         let mut triples: Vec<PinTriple> = Vec::new();
         let mut cage_list: Vec<crate::caged::CageTriple> = Vec::new();
@@ -775,9 +804,14 @@ impl IcsuGraph {
             crate::exact::IcsModel::Exact => crate::exact::ExactModel::new(part, params),
         };
         if let Some(m) = &exact {
-            triples
-                .par_iter_mut()
-                .for_each(|t| t.certify_samples(&quads[t.quadruple], params, m));
+            triples.par_iter_mut().for_each(|t| {
+                if !stop() {
+                    t.certify_samples(&quads[t.quadruple], params, m)
+                }
+            });
+        }
+        if stop() {
+            return None;
         }
         let triple_seconds = t0.elapsed().as_secs_f64();
         let k = params.grid as i64;
@@ -830,7 +864,10 @@ impl IcsuGraph {
             stats: IcsuStats::default(),
         };
         let t1 = Instant::now();
-        let (mut edges, mut pairs) = g.switches(None);
+        let (mut edges, mut pairs) = g.switches(None, cancel);
+        if stop() {
+            return None;
+        }
         if let Some(m) = &exact {
             // Triples that are hard to enter get more certified samples,
             // and the switches into them are sought again.
@@ -841,7 +878,9 @@ impl IcsuGraph {
                     .par_iter()
                     .map(|&t| {
                         let mut tr = g.triples[t].clone();
-                        tr.densify(&quads[tr.quadruple], params, m, DENSE_GRID);
+                        if !stop() {
+                            tr.densify(&quads[tr.quadruple], params, m, DENSE_GRID);
+                        }
                         (t, tr)
                     })
                     .collect();
@@ -852,7 +891,10 @@ impl IcsuGraph {
                 for &t in &weak {
                     is_weak[t] = true;
                 }
-                let (more, n) = g.switches(Some(&is_weak));
+                let (more, n) = g.switches(Some(&is_weak), cancel);
+                if stop() {
+                    return None;
+                }
                 edges.extend(more);
                 edges.sort_unstable();
                 edges.dedup();
@@ -875,7 +917,7 @@ impl IcsuGraph {
             triple_seconds,
             edge_seconds: t1.elapsed().as_secs_f64(),
         };
-        g
+        Some(g)
     }
 
     fn pos(&self, t: usize) -> [[Real; 2]; 3] {
@@ -994,7 +1036,7 @@ impl IcsuGraph {
 
     /// The switches between triples, into the triples flagged in `only`
     /// (all when `None`), and the number of pairs of triples examined.
-    fn switches(&self, only: Option<&[bool]>) -> (Vec<(u32, u32)>, usize) {
+    fn switches(&self, only: Option<&[bool]>, cancel: &AtomicBool) -> (Vec<(u32, u32)>, usize) {
         // Candidate pairs: same bottom face, θ_A within B's widest range.
         let mut by_face: BTreeMap<usize, Vec<(Real, usize)>> = BTreeMap::new();
         for (i, t) in self.triples.iter().enumerate() {
@@ -1040,6 +1082,9 @@ impl IcsuGraph {
             .par_iter()
             .map(|&(ia, ib)| {
                 let mut out = Vec::new();
+                if cancel.load(Ordering::Relaxed) {
+                    return out;
+                }
                 let ta = &self.triples[ia];
                 // Into a densified triple, only its new samples: the pieces
                 // it had are empty outside its former orientation range and
@@ -1394,7 +1439,7 @@ mod densify_tests {
             &|_| {},
         );
         assert!(g.triples.iter().any(|t| t.densified > 0));
-        let (mut edges, _) = g.switches(None);
+        let (mut edges, _) = g.switches(None, &AtomicBool::new(false));
         edges.extend(g.cage_edges());
         let full = Digraph::from_edges(g.nodes.len(), &edges);
         assert_eq!(full.edge_count(), g.graph.edge_count());

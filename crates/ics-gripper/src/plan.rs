@@ -12,7 +12,7 @@
 //! ([`IcsModel`]), keeping a fraction of every opening span in reserve.
 
 use crate::caged::triangle;
-use crate::enumerate::enumerate_grasps;
+use crate::enumerate::for_each_grasp_cancellable;
 use crate::error::GripperError;
 use crate::exact::IcsModel;
 use crate::frame::BottomFrame;
@@ -25,6 +25,7 @@ use ics_core::math::{wrap_angle, Point2, Pose3, Real, Vector2};
 use ics_core::report::PartReport;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// Which planner (`ics manipulate --planner`).
@@ -350,6 +351,19 @@ impl Planning {
         options: &ManipulationOptions,
         progress: &(dyn Fn(usize) + Sync),
     ) -> Result<Self, GripperError> {
+        Self::build_cancellable(part, params, options, progress, &AtomicBool::new(false))
+    }
+
+    /// [`Planning::build`] that stops early with
+    /// [`GripperError::Cancelled`] once `cancel` is set (used by the Python
+    /// module to honour Ctrl-C during a build).
+    pub fn build_cancellable(
+        part: &ConvexPolyhedron,
+        params: &GripperParams,
+        options: &ManipulationOptions,
+        progress: &(dyn Fn(usize) + Sync),
+        cancel: &AtomicBool,
+    ) -> Result<Self, GripperError> {
         params.validate()?;
         options.validate()?;
         let frames = (0..part.face_count())
@@ -359,12 +373,23 @@ impl Planning {
         let t = Instant::now();
         let (graph, digraph) = match options.planner {
             Planner::Discrete => {
-                let set = enumerate_grasps(part, params, Pruning::Full, progress)?;
+                let mut grasps = Vec::new();
+                for_each_grasp_cancellable(
+                    part,
+                    params,
+                    Pruning::Full,
+                    progress,
+                    &mut |g| grasps.push(g),
+                    cancel,
+                )?;
+                if cancel.load(Ordering::Relaxed) {
+                    return Err(GripperError::Cancelled);
+                }
                 grasp_seconds = t.elapsed().as_secs_f64();
                 let g = CaptureGraph::build(
                     part,
                     params,
-                    &set.grasps,
+                    &grasps,
                     EdgeMethod::Dominance,
                     options.ics,
                     options.margin,
@@ -374,14 +399,16 @@ impl Planning {
                 (PlanningGraph::Discrete(g), d)
             }
             Planner::Icsu => {
-                let g = IcsuGraph::build(
+                let g = IcsuGraph::build_cancellable(
                     part,
                     params,
                     options.ics,
                     options.margin,
                     options.cages,
                     progress,
-                );
+                    cancel,
+                )
+                .ok_or(GripperError::Cancelled)?;
                 let d = g.graph.clone();
                 (PlanningGraph::Icsu(g), d)
             }

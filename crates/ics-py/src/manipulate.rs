@@ -277,8 +277,8 @@ impl PyPlanning {
 }
 
 /// Build the planner on a worker thread (GIL released; `progress(done,
-/// total)` in face quadruples). `Planning::build` polls no cancellation
-/// flag: Ctrl-C raises `KeyboardInterrupt` once the build returns.
+/// total)` in face quadruples); Ctrl-C stops it through
+/// `Planning::build_cancellable`.
 fn build(
     py: Python<'_>,
     part: &Bound<'_, PyAny>,
@@ -292,7 +292,13 @@ fn build(
     let planning = run_long(py, progress, |ctl| {
         let total = face_quadruples(s, &params).0.len() as u64;
         ctl.set(0, total);
-        Planning::build(s, &params, &opts, &|n| ctl.set(n as u64, total))
+        Planning::build_cancellable(
+            s,
+            &params,
+            &opts,
+            &|n| ctl.set(n as u64, total),
+            &ctl.cancel,
+        )
     })?
     .map_err(|e| internal(e.to_string()))?;
     if planning.counts().nodes == 0 {

@@ -160,3 +160,21 @@ def test_bad_input_raises_the_cli_message(cli, thesis_graph):
         thesis_graph.plan((float("nan"), 0.0, 0.0), 1)
     with pytest.raises(ValueError, match="expected a polyhedron"):
         ics.capture_graph("triangle")
+
+
+def test_ctrl_c_stops_a_planner_build():
+    import _thread
+    import threading
+    import time
+
+    from conftest import ROOT
+
+    # The overhanging part at K = 7: several seconds of ICSU build on exact regions.
+    part = str(ROOT / "data" / "parts" / "overhang.off")
+    threading.Timer(0.5, _thread.interrupt_main).start()
+    t = time.perf_counter()
+    calls = []
+    with pytest.raises(KeyboardInterrupt):
+        ics.capture_graph(part, grid=7, progress=lambda d, n: calls.append((d, n)))
+    assert time.perf_counter() - t < 3, "the interrupt did not stop the build promptly"
+    assert all(n > 0 and d <= n for d, n in calls)
