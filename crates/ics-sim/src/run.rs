@@ -454,23 +454,42 @@ fn in_hand(
     rep
 }
 
-fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport {
+/// Where one robots run starts: the polygon's pose, robot 0's centre and,
+/// when every robot starts away from its plan's position, all three.
+struct RobotsStart {
+    pose: Pose2,
+    robot0: [Real; 2],
+    robots: Option<[[Real; 2]; 3]>,
+}
+
+/// Run a robots scenario (plan or navigation) `o.samples` times in
+/// parallel: run 0 nominal (unless replaying), the others from `perturb`;
+/// each run's record (success: every immobilized waypoint and the end
+/// within the acceptance; stayed: the cage margin never below minus the
+/// region tolerance), the kept traces and the deepest penetration.
+fn robots_runs<P: Sync>(
+    o: &SimOptions,
+    pf: ProgressFn,
+    has_obstacles: bool,
+    nominal: &(dyn Fn() -> P + Sync),
+    perturb: &(dyn Fn(&mut SplitMix64) -> P + Sync),
+    start: &(dyn Fn(&P) -> RobotsStart + Sync),
+    execute: &(dyn Fn(&P, usize) -> crate::robot_plan::PlanRun + Sync),
+) -> (Vec<RunRecord>, Vec<Trace>, Real) {
     let jobs = seeds(o);
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let mu = o.friction.unwrap_or(0.0);
     let acc = o.acceptance;
-    let scale = p.polygon.diameter() + 2.0 * p.radius;
     let out: Vec<_> = jobs
         .par_iter()
         .map(|&(i, seed)| {
             let mut rng = SplitMix64::new(seed);
             let pert = if i == 0 && o.replay.is_none() {
-                nominal(p)
+                nominal()
             } else {
-                perturb(p, &mut rng)
+                perturb(&mut rng)
             };
             let every = if i < o.traces { 40 } else { 0 };
-            let r = execute(p, &o.settings, mu, &pert, every);
+            let r = execute(&pert, every);
             tick(pf, &done, jobs.len());
             let pe = r
                 .waypoints
@@ -482,22 +501,18 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
                 .iter()
                 .map(|w| w.rotation_error)
                 .fold(r.rotation_error, Real::max);
-            let od = (!p.obstacles.is_empty()).then_some(r.min_obstacle_distance);
+            let st = start(&pert);
             let rec = RunRecord {
                 run: i,
                 seed,
                 grasp: None,
-                start: [
-                    pert.start_pose.translation.x,
-                    pert.start_pose.translation.y,
-                    pert.start_pose.theta,
-                ],
-                robot0: Some([pert.robot0.x, pert.robot0.y]),
-                robots_start: None,
+                start: [st.pose.translation.x, st.pose.translation.y, st.pose.theta],
+                robot0: Some(st.robot0),
+                robots_start: st.robots,
                 position_error: pe,
                 rotation_error: re,
                 region_margin: r.min_cage_margin,
-                obstacle_distance: od,
+                obstacle_distance: has_obstacles.then_some(r.min_obstacle_distance),
                 success: pe <= acc.position && re <= acc.rotation,
                 stayed: r.min_cage_margin >= -acc.region,
                 bottom_stable: None,
@@ -521,6 +536,25 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
         records.push(r);
         traces.extend(t);
     }
+    (records, traces, pen)
+}
+
+fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport {
+    let mu = o.friction.unwrap_or(0.0);
+    let scale = p.polygon.diameter() + 2.0 * p.radius;
+    let (records, traces, pen) = robots_runs(
+        o,
+        pf,
+        !p.obstacles.is_empty(),
+        &|| nominal(p),
+        &|rng| perturb(p, rng),
+        &|pert| RobotsStart {
+            pose: pert.start_pose,
+            robot0: [pert.robot0.x, pert.robot0.y],
+            robots: None,
+        },
+        &|pert, every| execute(p, &o.settings, mu, pert, every),
+    );
     let mut rep = summarise(
         Scenario::RobotsPlan,
         engine2(&o.settings, scale, pen),
@@ -533,72 +567,23 @@ fn robots_plan(p: &RobotPlanInput, o: &SimOptions, pf: ProgressFn) -> SimReport 
 
 fn robots_navigation(p: &NavigationInput, o: &SimOptions, pf: ProgressFn) -> SimReport {
     use crate::navigation::{execute, nominal, perturb};
-    let jobs = seeds(o);
-    let done = std::sync::atomic::AtomicUsize::new(0);
     let mu = o.friction.unwrap_or(0.0);
-    let acc = o.acceptance;
-    let out: Vec<_> = jobs
-        .par_iter()
-        .map(|&(i, seed)| {
-            let mut rng = SplitMix64::new(seed);
-            let pert = if i == 0 && o.replay.is_none() {
-                nominal(p)
-            } else {
-                perturb(p, &mut rng)
-            };
-            let every = if i < o.traces { 40 } else { 0 };
-            let r = execute(p, &o.settings, mu, &pert, every);
-            tick(pf, &done, jobs.len());
-            let pe = r
-                .waypoints
-                .iter()
-                .map(|w| w.position_error)
-                .fold(r.position_error, Real::max);
-            let re = r
-                .waypoints
-                .iter()
-                .map(|w| w.rotation_error)
-                .fold(r.rotation_error, Real::max);
-            let od = (!p.obstacles.is_empty()).then_some(r.min_obstacle_distance);
+    let (records, traces, pen) = robots_runs(
+        o,
+        pf,
+        !p.obstacles.is_empty(),
+        &|| nominal(p),
+        &|rng| perturb(p, rng),
+        &|pert| {
             let q = pert.robots_start;
-            let rec = RunRecord {
-                run: i,
-                seed,
-                grasp: None,
-                start: [
-                    pert.start_pose.translation.x,
-                    pert.start_pose.translation.y,
-                    pert.start_pose.theta,
-                ],
-                robot0: Some([q[0].x, q[0].y]),
-                robots_start: Some(q.map(|c| [c.x, c.y])),
-                position_error: pe,
-                rotation_error: re,
-                region_margin: r.min_cage_margin,
-                obstacle_distance: od,
-                success: pe <= acc.position && re <= acc.rotation,
-                stayed: r.min_cage_margin >= -acc.region,
-                bottom_stable: None,
-                max_tilt: None,
-                push: None,
-                three_contact_theta: None,
-                final_theta: Some(r.final_pose.theta),
-                sim_seconds: r.sim_seconds,
-            };
-            let tr = (every > 0).then_some(Trace::Robots {
-                run: i,
-                points: r.trace,
-            });
-            (rec, tr, r.max_penetration)
-        })
-        .collect();
-    let pen = out.iter().map(|x| x.2).fold(0.0, Real::max);
-    let mut traces = Vec::new();
-    let mut records = Vec::new();
-    for (r, t, _) in out {
-        records.push(r);
-        traces.extend(t);
-    }
+            RobotsStart {
+                pose: pert.start_pose,
+                robot0: [q[0].x, q[0].y],
+                robots: Some(q.map(|c| [c.x, c.y])),
+            }
+        },
+        &|pert, every| execute(p, &o.settings, mu, pert, every),
+    );
     let mut rep = summarise(
         Scenario::RobotsNavigation,
         engine2(&o.settings, p.scale(), pen),
