@@ -222,23 +222,7 @@ fn robots_navigate_perturbed_executions_reach_the_goal_clear_of_the_obstacles() 
     // in their cage, every group ending anywhere in the discs' lenses);
     // `ics bench simulate` runs 200.
     let j = tmp("nav.json");
-    write_output(
-        &[
-            "robots",
-            "navigate",
-            "triangle",
-            "--robot-radius",
-            "31",
-            "--obstacles",
-            "data/parts/obstacles.json",
-            "--start",
-            "0,0,0",
-            "--goal",
-            "650,120,1",
-            "--json",
-        ],
-        &j,
-    );
+    write_output(common::NAVIGATE_DEMO, &j);
     let o = ics(&["simulate", j.to_str().unwrap(), "--samples", "1"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--obstacles"));

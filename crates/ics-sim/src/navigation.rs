@@ -4,8 +4,8 @@
 //! polygon caged (§6.2), and each group moves every robot in a straight
 //! line inside Ω_i(p(s)) to a point of Ω_i(p(s)) ∩ Ω_i(p(s + δ)).
 
-use crate::robot_plan::{PlanRun, Waypoint};
-use crate::robots::{cage_slice, enclosure_margin, read_cage, RobotsWorld};
+use crate::robot_plan::{PlanRun, Watcher, Waypoint};
+use crate::robots::{cage_slice, enclosure_margin, RobotsWorld};
 use crate::sample::SliceSampler;
 use crate::settings::EngineSettings;
 use ics_core::geometry::ConvexPolygon;
@@ -16,7 +16,6 @@ use ics_robots::envelope::Envelope;
 use ics_robots::follow::{Following, PosePath};
 use ics_robots::micad::Micad;
 use ics_robots::motion::Step;
-use ics_robots::obstacles::convex_distance;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -331,28 +330,8 @@ pub fn execute(
         &input.obstacles,
     );
     let scale = w.scale();
-    let obstacles = &input.obstacles;
-    let mut min_cage = (Real::INFINITY, 0usize);
-    let mut min_obst = Real::INFINITY;
-    let mut trace = Vec::new();
-    let mut count = 0usize;
-    let mut watch = |w: &mut RobotsWorld, group: usize| {
-        let pose = w.pose();
-        let c = read_cage(&lines, &w.q, &pose).margin() / scale;
-        if c < min_cage.0 {
-            min_cage = (c, 3 * group);
-        }
-        if !obstacles.is_empty() {
-            let placed: Vec<Point2> = poly.vertices().iter().map(|v| pose.apply(v)).collect();
-            for o in obstacles {
-                min_obst = min_obst.min(convex_distance(&placed, o.vertices()) / scale);
-            }
-        }
-        if trace_every > 0 && count % trace_every == 0 {
-            trace.push((pose, w.q));
-        }
-        count += 1;
-    };
+    let mut watcher = Watcher::new(&lines, poly, &input.obstacles, scale, trace_every);
+    let mut watch = |w: &mut RobotsWorld, group: usize| watcher.observe(w, 3 * group);
     let mut waypoints = Vec::new();
     let mut max_pen: Real = 0.0;
     let squeeze = settings.squeeze * scale;
@@ -380,18 +359,5 @@ pub fn execute(
             w.drive_all(to, &mut |w| watch(w, k));
         }
     }
-    let final_pose = w.pose();
-    PlanRun {
-        waypoints,
-        final_pose,
-        position_error: (final_pose.translation - input.final_pose.translation).norm() / scale,
-        rotation_error: wrap_angle(final_pose.theta - input.final_pose.theta).abs(),
-        min_cage_margin: min_cage.0,
-        min_cage_step: min_cage.1,
-        min_obstacle_distance: min_obst,
-        max_penetration: max_pen,
-        sim_seconds: w.time,
-        steps: w.steps,
-        trace,
-    }
+    watcher.finish(&mut w, &input.final_pose, waypoints, max_pen)
 }

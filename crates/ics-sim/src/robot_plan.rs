@@ -7,6 +7,7 @@ use crate::settings::EngineSettings;
 use ics_core::geometry::ConvexPolygon;
 use ics_core::math::{wrap_angle, Point2, Pose2, Real};
 use ics_core::rng::SplitMix64;
+use ics_robots::grasp::GrownEdge;
 use ics_robots::motion::{arc_exit, Capabilities, Motion, Step};
 use ics_robots::obstacles::convex_distance;
 use ics_robots::Grasp;
@@ -109,6 +110,90 @@ pub struct PlanRun {
     /// Polygon poses and robot centres, every `trace_every` engine steps.
     #[schemars(with = "Vec<(Pose2, [[f64; 2]; 3])>")]
     pub trace: Vec<(Pose2, [Point2; 3])>,
+}
+
+/// What every engine step of a robots execution records (plans and ch. 6
+/// navigations alike): the lowest cage margin and its step, the nearest
+/// obstacle and the sampled trace, all as fractions of `scale`.
+pub(crate) struct Watcher<'a> {
+    lines: &'a [GrownEdge; 3],
+    poly: &'a ConvexPolygon,
+    obstacles: &'a [ConvexPolygon],
+    scale: Real,
+    every: usize,
+    min_cage: (Real, usize),
+    min_obst: Real,
+    trace: Vec<(Pose2, [Point2; 3])>,
+    count: usize,
+}
+
+impl<'a> Watcher<'a> {
+    /// A watcher of `poly` caged by `lines`, sampling the trace every
+    /// `every` engine steps (never when 0).
+    pub(crate) fn new(
+        lines: &'a [GrownEdge; 3],
+        poly: &'a ConvexPolygon,
+        obstacles: &'a [ConvexPolygon],
+        scale: Real,
+        every: usize,
+    ) -> Self {
+        Watcher {
+            lines,
+            poly,
+            obstacles,
+            scale,
+            every,
+            min_cage: (Real::INFINITY, 0),
+            min_obst: Real::INFINITY,
+            trace: Vec::new(),
+            count: 0,
+        }
+    }
+
+    /// Record one engine step of `w`, attributed to plan step `step`.
+    pub(crate) fn observe(&mut self, w: &mut RobotsWorld, step: usize) {
+        let pose = w.pose();
+        let m = read_cage(self.lines, &w.q, &pose).margin() / self.scale;
+        if m < self.min_cage.0 {
+            self.min_cage = (m, step);
+        }
+        if !self.obstacles.is_empty() {
+            let placed: Vec<Point2> = self.poly.vertices().iter().map(|v| pose.apply(v)).collect();
+            for o in self.obstacles {
+                self.min_obst = self
+                    .min_obst
+                    .min(convex_distance(&placed, o.vertices()) / self.scale);
+            }
+        }
+        if self.every > 0 && self.count % self.every == 0 {
+            self.trace.push((pose, w.q));
+        }
+        self.count += 1;
+    }
+
+    /// The run: `w` at its end against the planned `goal`.
+    pub(crate) fn finish(
+        self,
+        w: &mut RobotsWorld,
+        goal: &Pose2,
+        waypoints: Vec<Waypoint>,
+        max_penetration: Real,
+    ) -> PlanRun {
+        let final_pose = w.pose();
+        PlanRun {
+            waypoints,
+            final_pose,
+            position_error: (final_pose.translation - goal.translation).norm() / self.scale,
+            rotation_error: wrap_angle(final_pose.theta - goal.theta).abs(),
+            min_cage_margin: self.min_cage.0,
+            min_cage_step: self.min_cage.1,
+            min_obstacle_distance: self.min_obst,
+            max_penetration,
+            sim_seconds: w.time,
+            steps: w.steps,
+            trace: self.trace,
+        }
+    }
 }
 
 /// The start cage's slices with robot 0 at `r0`.
@@ -223,28 +308,8 @@ pub fn execute(
     );
     let scale = w.scale();
     let poly = &input.polygon;
-    let obstacles = &input.obstacles;
-    let mut min_cage = (Real::INFINITY, 0usize);
-    let mut min_obst = Real::INFINITY;
-    let mut trace = Vec::new();
-    let mut count = 0usize;
-    let mut watch = |w: &mut RobotsWorld, step: usize| {
-        let pose = w.pose();
-        let m = read_cage(&lines, &w.q, &pose).margin() / scale;
-        if m < min_cage.0 {
-            min_cage = (m, step);
-        }
-        if !obstacles.is_empty() {
-            let placed: Vec<Point2> = poly.vertices().iter().map(|v| pose.apply(v)).collect();
-            for o in obstacles {
-                min_obst = min_obst.min(convex_distance(&placed, o.vertices()) / scale);
-            }
-        }
-        if trace_every > 0 && count % trace_every == 0 {
-            trace.push((pose, w.q));
-        }
-        count += 1;
-    };
+    let mut watcher = Watcher::new(&lines, poly, &input.obstacles, scale, trace_every);
+    let mut watch = |w: &mut RobotsWorld, step: usize| watcher.observe(w, step);
     let mut waypoints = Vec::new();
     let mut max_pen: Real = 0.0;
     let squeeze = settings.squeeze * scale;
@@ -278,18 +343,5 @@ pub fn execute(
             w.drive(st.robot, Path::Line(st.to), &mut |w| watch(w, s));
         }
     }
-    let final_pose = w.pose();
-    PlanRun {
-        waypoints,
-        final_pose,
-        position_error: (final_pose.translation - input.final_pose.translation).norm() / scale,
-        rotation_error: wrap_angle(final_pose.theta - input.final_pose.theta).abs(),
-        min_cage_margin: min_cage.0,
-        min_cage_step: min_cage.1,
-        min_obstacle_distance: min_obst,
-        max_penetration: max_pen,
-        sim_seconds: w.time,
-        steps: w.steps,
-        trace,
-    }
+    watcher.finish(&mut w, &input.final_pose, waypoints, max_pen)
 }
