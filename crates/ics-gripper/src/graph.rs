@@ -18,7 +18,7 @@ use ics_core::geometry::ConvexPolyhedron;
 use ics_core::math::{Pose2, Real, Vector2};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::BTreeMap;
 use std::time::Instant;
 
 /// How edges are found.
@@ -362,47 +362,12 @@ impl CaptureGraph {
     /// A shortest plan from node `from` to node `to` (breadth-first
     /// search): the list of nodes visited, `from` first.
     pub fn shortest_path(&self, from: usize, to: usize) -> Option<Vec<usize>> {
-        let n = self.nodes.len();
-        let mut prev = vec![u32::MAX; n];
-        let mut q = VecDeque::new();
-        prev[from] = from as u32;
-        q.push_back(from);
-        while let Some(a) = q.pop_front() {
-            if a == to {
-                let mut path = vec![to];
-                let mut c = to;
-                while c != from {
-                    c = prev[c] as usize;
-                    path.push(c);
-                }
-                path.reverse();
-                return Some(path);
-            }
-            for &b in self.successors(a) {
-                if prev[b as usize] == u32::MAX {
-                    prev[b as usize] = a as u32;
-                    q.push_back(b as usize);
-                }
-            }
-        }
-        None
+        crate::reach::bfs_path(self.nodes.len(), from, to, |a| self.successors(a))
     }
 
     /// Breadth-first distances from `from` (`u32::MAX` when unreachable).
     pub fn distances(&self, from: usize) -> Vec<u32> {
-        let mut dist = vec![u32::MAX; self.nodes.len()];
-        let mut q = VecDeque::new();
-        dist[from] = 0;
-        q.push_back(from);
-        while let Some(a) = q.pop_front() {
-            for &b in self.successors(a) {
-                if dist[b as usize] == u32::MAX {
-                    dist[b as usize] = dist[a] + 1;
-                    q.push_back(b as usize);
-                }
-            }
-        }
-        dist
+        crate::reach::bfs_distances(self.nodes.len(), from, |a| self.successors(a))
     }
 
     fn edges_all_pairs(&self) -> Vec<(u32, u32)> {

@@ -69,45 +69,11 @@ impl Digraph {
     }
     /// Breadth-first distances from `from` (`u32::MAX`: unreachable).
     pub fn distances(&self, from: usize) -> Vec<u32> {
-        let mut dist = vec![u32::MAX; self.len()];
-        let mut q = VecDeque::new();
-        dist[from] = 0;
-        q.push_back(from);
-        while let Some(a) = q.pop_front() {
-            for &b in self.successors(a) {
-                if dist[b as usize] == u32::MAX {
-                    dist[b as usize] = dist[a] + 1;
-                    q.push_back(b as usize);
-                }
-            }
-        }
-        dist
+        bfs_distances(self.len(), from, |a| self.successors(a))
     }
     /// A shortest path `from → to` (breadth-first), `from` first.
     pub fn shortest_path(&self, from: usize, to: usize) -> Option<Vec<usize>> {
-        let mut prev = vec![u32::MAX; self.len()];
-        let mut q = VecDeque::new();
-        prev[from] = from as u32;
-        q.push_back(from);
-        while let Some(a) = q.pop_front() {
-            if a == to {
-                let mut path = vec![to];
-                let mut c = to;
-                while c != from {
-                    c = prev[c] as usize;
-                    path.push(c);
-                }
-                path.reverse();
-                return Some(path);
-            }
-            for &b in self.successors(a) {
-                if prev[b as usize] == u32::MAX {
-                    prev[b as usize] = a as u32;
-                    q.push_back(b as usize);
-                }
-            }
-        }
-        None
+        bfs_path(self.len(), from, to, |a| self.successors(a))
     }
 }
 
@@ -358,4 +324,60 @@ pub fn reach(
         lengths,
         sampled_starts: chosen.len(),
     }
+}
+
+/// Breadth-first distances from `from` over `n` nodes whose successors
+/// are `succ` (`u32::MAX`: unreachable); shared by [`Digraph`] and
+/// [`crate::CaptureGraph`] (thesis §4.4.3).
+pub(crate) fn bfs_distances<'a>(
+    n: usize,
+    from: usize,
+    succ: impl Fn(usize) -> &'a [u32],
+) -> Vec<u32> {
+    let mut dist = vec![u32::MAX; n];
+    let mut q = VecDeque::new();
+    dist[from] = 0;
+    q.push_back(from);
+    while let Some(a) = q.pop_front() {
+        for &b in succ(a) {
+            if dist[b as usize] == u32::MAX {
+                dist[b as usize] = dist[a] + 1;
+                q.push_back(b as usize);
+            }
+        }
+    }
+    dist
+}
+
+/// A shortest path `from → to` (breadth-first) over `n` nodes whose
+/// successors are `succ`, `from` first.
+pub(crate) fn bfs_path<'a>(
+    n: usize,
+    from: usize,
+    to: usize,
+    succ: impl Fn(usize) -> &'a [u32],
+) -> Option<Vec<usize>> {
+    let mut prev = vec![u32::MAX; n];
+    let mut q = VecDeque::new();
+    prev[from] = from as u32;
+    q.push_back(from);
+    while let Some(a) = q.pop_front() {
+        if a == to {
+            let mut path = vec![to];
+            let mut c = to;
+            while c != from {
+                c = prev[c] as usize;
+                path.push(c);
+            }
+            path.reverse();
+            return Some(path);
+        }
+        for &b in succ(a) {
+            if prev[b as usize] == u32::MAX {
+                prev[b as usize] = a as u32;
+                q.push_back(b as usize);
+            }
+        }
+    }
+    None
 }
